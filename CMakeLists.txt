@@ -10,6 +10,7 @@ endif()
 
 option(CAPSPH_ENABLE_TESTS "Build the GoogleTest suite and register it with ctest" ON)
 option(CAPSPH_ENABLE_BENCHMARKS "Build the Google Benchmark programs (with ctest smoke runs)" ON)
+option(CAPSPH_ENABLE_FUZZING "Build the libFuzzer targets (clang; instruments everything with ASan and UBSan)" OFF)
 option(CAPSPH_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 # Kokkos: an installed one (Kokkos_ROOT or the system), 3.4 or 4.x; scripts/setup builds one
@@ -27,7 +28,14 @@ find_package(CLI11 REQUIRED)
 include(cmake/CapsphWarnings.cmake)
 include(cmake/CapsphVersion.cmake)
 
+if(CAPSPH_ENABLE_FUZZING)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_subdirectory(src)
+if(CAPSPH_ENABLE_FUZZING)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(CAPSPH_ENABLE_TESTS)
   enable_testing()

@@ -12,6 +12,9 @@ says what it holds:
                     with the straight-line fit (slope = measured sigma) and sigma/R
   drop_oscillation  drop_oscillation.png: the deformation (Ixx - Iyy)/(Ixx + Iyy) against time
                     with the inviscid 2D period
+  sessile_drop      sessile.png: the contact angle of both probes against time, and the final
+                    angle against the requested one (--requested, one angle per sessile run in
+                    the order given; scripts/figures_sessile makes such runs)
 
 The interior pressure is measured as analysis/drop_analysis.hpp does: over the core (distance
 from the centre below half the radius), the mean EOS pressure, and the total mechanical
@@ -208,12 +211,60 @@ def oscillation_figure(run_dir, sigma, out):
     print(f"wrote {path}")
 
 
+def read_series(run_dir):
+    with open(os.path.join(run_dir, "series.csv")) as f:
+        lines = [line for line in f if not line.startswith("#")]
+    names = lines[0].strip().split(",")
+    rows = np.array([[float(v) for v in line.split(",")] for line in lines[1:]])
+    return {n: rows[:, k] for k, n in enumerate(names)}
+
+
+def sessile_figure(run_dirs, requested, out):
+    fig, (ax_t, ax_r) = plt.subplots(1, 2, figsize=(10, 4))
+    finals = []
+    for k, d in enumerate(run_dirs):
+        s = read_series(d)
+        ok = (s["fit_points_left"] > 0) & (s["fit_points_right"] > 0)
+        t = s["time"][ok] * 1e3
+        label = f"requested {requested[k]:g}" if k < len(requested) else os.path.basename(d)
+        line, = ax_t.plot(t, s["theta_left"][ok], lw=1, label=label)
+        ax_t.plot(t, s["theta_right"][ok], lw=1, ls="--", color=line.get_color())
+        # The final angle: the mean of both probes over the last 20 % of the run.
+        tail = t >= t[-1] - 0.2 * (t[-1] - t[0])
+        finals.append(0.5 * (s["theta_left"][ok][tail].mean() + s["theta_right"][ok][tail].mean()))
+    ax_t.set_xlabel("t (ms)")
+    ax_t.set_ylabel("contact angle (degrees); solid: left, dashed: right")
+    ax_t.legend(fontsize=8)
+    if requested:
+        n = min(len(requested), len(finals))
+        ax_r.plot([0, 180], [0, 180], "k-", lw=0.7, label="measured = requested")
+        ax_r.fill_between([0, 180], [-3, 177], [3, 183], color="0.85", label="+-3 degrees")
+        ax_r.plot(requested[:n], finals[:n], "o", color="C3", label="measured (both probes)")
+        for r, f in zip(requested[:n], finals[:n]):
+            ax_r.annotate(f"{f:.1f}", (r, f), textcoords="offset points", xytext=(6, -10), fontsize=8)
+        lo, hi = min(requested[:n]) - 15, max(requested[:n]) + 15
+        ax_r.set_xlim(lo, hi)
+        ax_r.set_ylim(lo, hi)
+        ax_r.set_xlabel("requested angle (degrees; contact_angle key, calibrated)")
+        ax_r.set_ylabel("measured static angle (degrees)")
+        ax_r.legend(fontsize=8)
+    else:
+        ax_r.axis("off")
+    fig.suptitle("sessile drops: contact angle measured by the [[contact_angle]] probes", fontsize=10)
+    fig.tight_layout()
+    path = os.path.join(out, "sessile.png")
+    fig.savefig(path, dpi=130)
+    print(f"wrote {path}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("runs", nargs="+", help="capsph output directories")
     ap.add_argument("--out", default=".", help="directory for the PNG files (default: .)")
     ap.add_argument("--sigma", type=float, default=0.073,
                     help="surface tension the strength was calibrated for (N/m)")
+    ap.add_argument("--requested", default="",
+                    help="requested contact angles of the sessile runs, comma-separated, in order")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     by_scene = {}
@@ -229,6 +280,9 @@ def main():
         elif name == "drop_oscillation":
             for d in dirs:
                 oscillation_figure(d, args.sigma, args.out)
+        elif name == "sessile_drop":
+            requested = [float(v) for v in args.requested.split(",") if v.strip()]
+            sessile_figure(dirs, requested, args.out)
         else:
             print(f"figures_capillary: skipping {', '.join(dirs)} (scene '{name}')")
 

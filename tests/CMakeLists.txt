@@ -33,6 +33,7 @@ endforeach()
 # The capsph program end to end: every case for a few steps (its output checked as ParaView
 # would read it) and the malformed-scene corpus (exit code 2, the file named, no output).
 file(GLOB capsph_cases CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.toml)
+list(FILTER capsph_cases EXCLUDE REGEX "/study_[^/]*\\.toml$")  # study files, not scenes
 foreach(scene ${capsph_cases})
   get_filename_component(case ${scene} NAME_WE)
   add_test(NAME cli.run.${case}
@@ -61,3 +62,15 @@ add_test(NAME cli.calibrate
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate.sh $<TARGET_FILE:capsph>
                  ${CMAKE_SOURCE_DIR}/cases/laplace_drop.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_calibrate)
 set_tests_properties(cli.calibrate PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" PROCESSORS 2)
+# The study runner end to end on a 120-particle tube (tests/study/smoke_study.toml): tables,
+# fits and figures written, a second call reuses every run, a bad study file exits 2.
+add_test(NAME cli.study
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_smoke.sh $<TARGET_FILE:capsph>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_study)
+set_tests_properties(cli.study PROPERTIES PROCESSORS 2)
+# Both study presets are read and planned (every run's scene with its overrides) without running.
+foreach(preset quick paper)
+  add_test(NAME cli.study_preset.${preset}
+           COMMAND $<TARGET_FILE:capsph> study ${CMAKE_SOURCE_DIR}/cases/study_${preset}.toml
+                   --check)
+endforeach()

@@ -1,7 +1,10 @@
 // capsph: the command-line program.
 //
 //   capsph run SCENE [--out DIR] [--set key=value ...] [--backend openmp|serial] [--threads N]
-//              [--checkpoint-every SECONDS] [--restart DIR]
+//              [--checkpoint-every SECONDS] [--restart DIR | --start-from CHECKPOINT]
+//   capsph calibrate SCENE [--radii R1,R2,...] [--set ...] [--out FILE] [--force]
+//                    [--contact-angle [--ratios R1,R2,...] [--branch advancing|receding|both]]
+//   capsph study STUDY_FILE [--out DIR] [--jobs N] [--threads N] [--force] [--no-figures] [--check]
 //   capsph --version | --help
 //
 // Exit codes: 0 success; 1 run-time failure (output, set-up); 2 bad input (command line,
@@ -9,6 +12,7 @@
 // last good snapshot kept); 130 / 143 stopped by SIGINT / SIGTERM (checkpoint written at the end
 // of the current step; docs/reliability.md).
 #include "app/calibrate_command.hpp"
+#include "app/study_command.hpp"
 #include "core/backend.hpp"
 #include "core/kokkos_compat.hpp"
 #include "core/version.hpp"
@@ -72,6 +76,7 @@ struct RunArguments {
   bool quiet = false;
   double checkpoint_every = 0;
   std::string restart;
+  std::string start_from;
 };
 
 // --restart DIR continues the run in DIR; --out may name the same directory, no other.
@@ -102,6 +107,7 @@ int run_command(const RunArguments& args, const std::string& command_line) {
   options.checkpoint_interval =
       args.checkpoint_every > 0 ? args.checkpoint_every : scene.checkpoint_interval;
   options.restart = !args.restart.empty();
+  options.start_from = args.start_from;
   options.stop_signal = [] { return capsph::StopSignalHandler::pending(); };
   KokkosSession kokkos(args.threads);
   const capsph::RunResult result = capsph::run_scene(scene, options, std::cerr);
@@ -150,6 +156,12 @@ int main(int argc, char** argv) {
                       "continue the run in DIR from DIR/checkpoint.h5 (same scene and --set "
                       "overrides), reproducing the uninterrupted run bit for bit")
       ->type_name("DIR");
+  run_cmd->add_option("--start-from", run.start_from,
+                      "start from the particle state and clock of another run's checkpoint "
+                      "(a checkpoint.h5 or its run directory) instead of the scene's lattice; "
+                      "the particles must be the ones this scene builds")
+      ->type_name("CHECKPOINT")
+      ->excludes("--restart");
   run_cmd->footer(exit_code_text);
 
   capsph::CalibrateArguments calibrate;
@@ -157,7 +169,7 @@ int main(int argc, char** argv) {
   int calibrate_threads = 0;
   CLI::App* calibrate_cmd = app.add_subcommand(
       "calibrate", "measure the surface tension a pair-force set-up produces (Laplace drops)");
-  calibrate_cmd->add_option("scene", calibrate.scene, "a Laplace-drop scene (cases/laplace_drop.toml)")
+  calibrate_cmd->add_option("scene", calibrate.scene, "a Laplace-drop scene (cases/laplace_drop.toml) or a sessile one (cases/sessile_drop.toml)")
       ->required();
   calibrate_cmd->add_option("--radii", calibrate.radii, "drop radii (m); default 12, 18, 24 L0")
       ->delimiter(',');
@@ -168,6 +180,36 @@ int main(int argc, char** argv) {
   calibrate_cmd->add_option("--threads", calibrate_threads, "OpenMP threads")
       ->check(CLI::NonNegativeNumber);
   calibrate_cmd->add_flag("--force", calibrate.force, "recompute even if the file matches");
+  calibrate_cmd->add_flag("--contact-angle", calibrate.contact_angle,
+                          "calibrate the static contact angle against s_ls/s_ll from sessile drops "
+                          "(docs/sessile.md) instead of sigma (a sessile scene selects it itself)");
+  calibrate_cmd->add_option("--ratios", calibrate.ratios,
+                            "s_ls/s_ll of the sessile runs (default 0.25,0.5,0.8,0.95)")
+      ->delimiter(',');
+  calibrate_cmd->add_option("--branch", calibrate.branch,
+                            "advancing (default), receding or both (fit on advancing)")
+      ->check(CLI::IsMember({"advancing", "receding", "both"}));
+
+  capsph::StudyArguments study;
+  CLI::App* study_cmd = app.add_subcommand(
+      "study", "dynamic contact angle vs capillary number: many runs of a tube scene, fitted "
+               "(docs/study.md)");
+  study_cmd->add_option("study_file", study.study_file, "study file (TOML, see docs/study.md)")
+      ->required();
+  study_cmd->add_option("--out", study.out, "output directory (default output/study/<name>)");
+  study_cmd->add_option("--jobs", study.jobs,
+                        "runs at once (default: the study file's jobs, else cores / threads)")
+      ->check(CLI::PositiveNumber);
+  study_cmd->add_option("--threads", study.threads, "threads per run (default: the study file's, 1)")
+      ->check(CLI::PositiveNumber);
+  study_cmd->add_option("--backend", study.backend, "backend of every run: openmp or serial");
+  study_cmd->add_flag("--force", study.force, "rerun even the runs whose output matches");
+  study_cmd->add_flag("--no-figures", study.no_figures, "do not run scripts/figures_study.py");
+  study_cmd->add_flag("--check", study.check,
+                      "read the study file and every run's scene, print the runs, run nothing");
+  study_cmd->footer(
+      "Exit codes: 0 every run completed; 1 a run failed (listed with its log); 2 bad input "
+      "(study file, scene, overrides: nothing is written); 130/143 stopped by SIGINT/SIGTERM");
 
   try {
     app.parse(argc, argv);
@@ -183,6 +225,11 @@ int main(int argc, char** argv) {
                                                     : capsph::parse_backend(calibrate_backend);
       KokkosSession kokkos(calibrate_threads);
       return capsph::calibrate_command(calibrate, std::cout);
+    }
+    if (*study_cmd) {
+      // No Kokkos here: the runs are child processes, the analysis is plain host code.
+      if (!study.backend.empty()) capsph::parse_backend(study.backend);  // checked before running
+      return capsph::study_command(study, command_line, std::cout);
     }
   } catch (const capsph::CheckpointError& e) {
     std::cerr << "capsph: error: " << e.what() << "\n";

@@ -103,6 +103,18 @@ struct InterfacialViscosity {
   Real cutoff = 0;  // m
 };
 
+// A contact-angle probe (physics.md section 7, analysis/contact_angle.hpp): a straight wall on
+// which the run measures the angle of the liquid's interface at every time-series row, written
+// as the columns theta_<name>, contact_x_<name>, contact_y_<name>, fit_points_<name>.
+struct ContactAngleProbe {
+  std::string name;
+  Vec2 wall_point{0, 0};        // a point on the wall surface (m)
+  Vec2 wall_normal{0, 1};       // unit normal into the fluid region
+  Vec2 liquid_direction{1, 0};  // unit vector along the wall, from the contact line into the liquid
+  Real near = 0, far = 0;       // fit window, m from the wall (0, 0: 2h and 8h)
+  SourceLocation where;
+};
+
 struct Scene {
   // Provenance
   std::string file;         // path of the scene file
@@ -153,6 +165,7 @@ struct Scene {
   PairForce pair_force;
   RepulsiveWall repulsive_wall;
   InterfacialViscosity interfacial;
+  std::vector<ContactAngleProbe> contact_angle_probes;
 
   Real smoothing_length() const { return h_over_spacing * spacing; }
 };

@@ -1,6 +1,10 @@
 #include "scene/scene_capillary.hpp"
 
 #include "analysis/calibration_sigma.hpp"
+#include "analysis/calibration_theta.hpp"
+
+#include <cmath>
+#include <filesystem>
 
 namespace capsph::detail {
 
@@ -43,12 +47,14 @@ void read_pair_force(const Table& top, Scene& scene) {
   // s = sigma / (continuum sigma per unit strength x calibration_ratio), the ratio measured by
   // Laplace drops for this shape and resolution (docs/capillary.md; 1 = the continuum estimate).
   pf.calibration_ratio = t.real("calibration_ratio", Range::positive(), "", 1);
-  const auto entries =
-      t.tables("strength", "[[pair_force.strength]]", {"a", "b", "s", "surface_tension"});
+  const auto entries = t.tables("strength", "[[pair_force.strength]]",
+                                {"a", "b", "s", "surface_tension", "contact_angle", "calibration"});
   if (entries.empty())
     t.fail("strength", "expected at least one entry {a = \"material\", b = \"material\", s = "
                        "strength (N/m)}");
-  for (const Table& e : entries) {
+  std::vector<std::size_t> by_angle;  // resolved after the loop: s_aa may come later
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const Table& e = entries[k];
     const int a = material_named(e, "a", scene), b = material_named(e, "b", scene);
     const std::size_t ab = static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b);
     const std::size_t ba = static_cast<std::size_t>(b) * n + static_cast<std::size_t>(a);
@@ -56,7 +62,19 @@ void read_pair_force(const Table& top, Scene& scene) {
       e.fail("b", "the strength between '" + scene.materials[a].name + "' and '" +
                       scene.materials[b].name + "' is given twice");
     Real strength = 0;
-    if (e.has("surface_tension")) {
+    if (e.has("contact_angle")) {
+      if (e.has("s") || e.has("surface_tension"))
+        e.fail("contact_angle", "give one of s, surface_tension and contact_angle, not several");
+      if (a == b)
+        e.fail("contact_angle", "a contact angle sets the strength between a liquid (a) and a "
+                                "solid (b); give s or surface_tension for a material with itself");
+      if (!e.has("calibration"))
+        e.fail("contact_angle", "expected calibration = \"FILE\" (written by capsph calibrate "
+                                "--contact-angle) next to contact_angle");
+      by_angle.push_back(k);
+    } else if (e.has("calibration")) {
+      e.fail("calibration", "only with contact_angle = DEGREES");
+    } else if (e.has("surface_tension")) {
       if (e.has("s")) e.fail("s", "give either s (N/m) or surface_tension (N/m), not both");
       if (a != b)
         e.fail("surface_tension", "a surface tension sets a liquid's strength with itself; "
@@ -68,6 +86,39 @@ void read_pair_force(const Table& top, Scene& scene) {
     }
     pf.strength[ab] = pf.strength[ba] = strength;
     given[ab] = given[ba] = 1;
+  }
+  // A contact angle: s_ls from a sessile-drop calibration of this liquid (analysis/
+  // calibration_theta.hpp), interpolated in cos theta between its measured ratios s_ls/s_ll.
+  for (const std::size_t k : by_angle) {
+    const Table& e = entries[k];
+    const int a = material_named(e, "a", scene), b = material_named(e, "b", scene);
+    const std::size_t aa = static_cast<std::size_t>(a) * n + static_cast<std::size_t>(a);
+    const Real s_ll = pf.strength[aa];
+    if (!given[aa] || !(s_ll > 0))
+      e.fail("a", "a contact angle needs the strength of '" + scene.materials[a].name +
+                      "' with itself (s or surface_tension), positive");
+    const Real degrees = e.real("contact_angle", Range::closed(0, 180), "degrees");
+    std::filesystem::path file = e.string("calibration");
+    if (file.is_relative()) file = std::filesystem::path(scene.file).parent_path() / file;
+    ThetaCalibration cal;
+    try {
+      cal = read_theta_calibration(file.string());
+    } catch (const std::invalid_argument& err) {
+      e.fail("calibration", err.what());
+    }
+    if (std::fabs(cal.liquid_strength - s_ll) > 1e-3 * s_ll)
+      e.fail("contact_angle", "the calibration " + file.string() + " was made for s_ll = " +
+                                  format_real(cal.liquid_strength) + " N/m, the scene's is " +
+                                  format_real(s_ll) + " N/m: recalibrate with this liquid");
+    Real s_ls = 0;
+    try {
+      s_ls = strength_for_contact_angle(cal, degrees, s_ll);
+    } catch (const std::invalid_argument& err) {
+      e.fail("contact_angle", err.what());
+    }
+    const std::size_t ab = static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b);
+    const std::size_t ba = static_cast<std::size_t>(b) * n + static_cast<std::size_t>(a);
+    pf.strength[ab] = pf.strength[ba] = s_ls;
   }
   if (pf.range > scene.domain.xmax - scene.domain.xmin)
     t.fail("range", "the pair-force range " + format_real(pf.range) +

@@ -7,6 +7,7 @@
 #include "scene/particle_builder.hpp"
 #include "scene/scene_objects.hpp"
 #include "scene/scene_overrides.hpp"
+#include "scene/scene_probes.hpp"
 #include "scene/scene_toml.hpp"
 
 #include <cerrno>
@@ -206,7 +207,7 @@ Scene parse_scene(const std::string& text, const std::string& file,
   const Table top(ctx, &root, "", "the top level",
                   {"scene", "domain", "discretisation", "time", "physics", "output", "material",
                    "block", "wall", "motion", "pair_force", "repulsive_wall",
-                   "interfacial_viscosity"});
+                   "interfacial_viscosity", "contact_angle"});
   const Table info = top.table("scene", "[scene]", {"name"});
   std::string stem = std::filesystem::path(file).stem().string();
   scene.name = info.string("name", stem.empty() ? std::string("scene") : stem);
@@ -219,6 +220,7 @@ Scene parse_scene(const std::string& text, const std::string& file,
   read_output(top, scene);
   detail::read_objects(top, scene);
   detail::read_capillary(top, scene);
+  detail::read_contact_angle_probes(top, scene);
   read_pressure_clamp(top, scene);
   check_particle_estimate(top, scene);
 

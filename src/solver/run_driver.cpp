@@ -7,8 +7,10 @@
 #include "scene/particle_builder.hpp"
 #include "scene/scene_description.hpp"
 #include "solver/checkpoint.hpp"
+#include "solver/contact_angle_series.hpp"
 #include "solver/diagnostics.hpp"
 #include "solver/progress.hpp"
+#include "solver/start_from.hpp"
 #include "solver/simulation.hpp"
 
 #include <chrono>
@@ -130,14 +132,22 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
   if (options.restart) {
     run = read_checkpoint(checkpoint_file);
     require_same_scene(run.scene, scene, checkpoint_file);
-    if (run.output.series_columns != TimeSeriesWriter::standard_columns())
+    if (run.output.series_columns != series_columns(scene))
       throw CheckpointError("cannot restart from '" + checkpoint_file.string() +
                             "': its time series has other columns than this capsph writes");
     log << "capsph: continuing from " << checkpoint_file.string() << " at step "
         << run.solver.steps << ", t = " << run.solver.time << " s\n";
+  } else if (!options.start_from.empty()) {
+    StartingPoint from = read_starting_point(options.start_from, scene);
+    run.state = from.state;
+    run.solver = from.clock;
+    run.output.series_columns = series_columns(scene);
+    run.output.next_checkpoint = from.clock.time + options.checkpoint_interval;
+    log << "capsph: starting from " << options.start_from << " at step " << from.clock.steps
+        << ", t = " << from.clock.time << " s\n";
   } else {
     run.state = build_particles(scene);
-    run.output.series_columns = TimeSeriesWriter::standard_columns();
+    run.output.series_columns = series_columns(scene);
     run.output.next_checkpoint = options.checkpoint_interval;
   }
   run.scene = checkpoint_scene(scene);
@@ -163,6 +173,7 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
   std::optional<Simulation<ExecSpace>> sim;
   ProgressReporter progress(scene.end_time, log, options.log_is_terminal);
 
+  const ContactAngleSeries angles(scene);
   Cadence snap{scene.snapshot_interval, done.next_snapshot}, row{scene.series_interval, done.next_row};
   if (scene.snapshot_interval <= 0) snap.interval = 1e300;  // first and last only
   Cadence checkpoint{options.checkpoint_interval, done.next_checkpoint};
@@ -175,10 +186,11 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
     const auto host = sim->host_state();
     if (want_row) {
       const auto d = fluid_diagnostics(host, scene.materials);
-      const std::vector<double> values{sim->time(),    static_cast<double>(sim->steps()),
-                                       sim->dt(),      d.kinetic_energy,
-                                       d.momentum_x,   d.momentum_y,
-                                       d.max_density_deviation};
+      std::vector<double> values{sim->time(),    static_cast<double>(sim->steps()),
+                                 sim->dt(),      d.kinetic_energy,
+                                 d.momentum_x,   d.momentum_y,
+                                 d.max_density_deviation};
+      angles.append(host, values);
       series.add_row(values);
       done.series_rows.insert(done.series_rows.end(), values.begin(), values.end());
       row.advance(sim->time());
@@ -208,6 +220,9 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
   try {
     if (options.restart) {
       sim.emplace(scene, run.state, run.solver);  // the t = 0 sample was taken before
+    } else if (!options.start_from.empty()) {
+      sim.emplace(scene, run.state, run.solver);
+      sample(true);
     } else {
       sim.emplace(scene, run.state);
       sample(true);

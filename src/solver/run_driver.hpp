@@ -26,6 +26,9 @@ struct RunOptions {
   // Continue the run in output_dir from its checkpoint instead of starting it; the scene must be
   // the one the checkpoint was written for (CheckpointError otherwise).
   bool restart = false;
+  // Start from another run's checkpoint (file or run directory) instead of the scene's lattice:
+  // its particle state and clock, this scene's physics (solver/start_from.hpp). Not with restart.
+  std::string start_from;
   // Polled once per step: a non-zero value (a signal number) stops the run at the end of the
   // current step, after writing a checkpoint. Empty: never stops early.
   std::function<int()> stop_signal;

@@ -72,7 +72,9 @@ class Simulation {
   Simulation(const Scene& scene, const ParticleState<Kokkos::HostSpace>& initial);
   // Continues a run from `state` (as state() held it at `point`, accelerations included) without
   // reordering or evaluating forces: a reorder would change the summation order of every later
-  // step, so only keeping the order reproduces the uninterrupted run bit for bit.
+  // step, so only keeping the order reproduces the uninterrupted run bit for bit. The scene may
+  // differ from the one the state was run with (capsph run --start-from): its first half-kick
+  // then uses the other scene's last accelerations, as a restart would.
   Simulation(const Scene& scene, const ParticleState<Kokkos::HostSpace>& state,
              const RestartPoint& point);
 

@@ -492,11 +492,13 @@ TEST(SceneReader, DescriptionReadsBackToTheSameScene) {
 }
 
 // Every shipped case reads, builds and describes itself.
+// Every scene of cases/ (study_*.toml are study files, docs/study.md, read by test_study_file).
 TEST(SceneReader, EveryCaseLoads) {
   const fs::path cases = source_dir() / "cases";
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(cases))
-    if (entry.path().extension() == ".toml") files.push_back(entry.path());
+    if (entry.path().extension() == ".toml" && entry.path().stem().string().rfind("study_", 0) != 0)
+      files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   ASSERT_GE(files.size(), 5u);
   for (const auto& file : files) {

@@ -1,0 +1,186 @@
+#!/usr/bin/python3
+"""Figures of a `capsph study` (docs/study.md): run with Debian's /usr/bin/python3, which sees
+python3-matplotlib, -h5py and -numpy.
+
+    /usr/bin/python3 scripts/figures_study.py STUDY_OUT
+
+writes into STUDY_OUT/figures:
+  theta_vs_time.png   probe-mean contact angle vs time of every run
+  theta_vs_ca.png     dynamic angle vs Ca, with and without the interfacial force (paper Fig. 4a)
+  fit_advancing.png   |cos theta_s - cos theta_d| vs Ca with the fitted power laws (Fig. 4b)
+  fit_receding.png    the same for receding (Fig. 4c)
+  tube_snapshot.png   the particles of the last snapshot of one run, by kind and material
+"""
+import csv
+import glob
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def read_csv(path):
+    """Rows of a capsph CSV file (comment lines start with '#') as dicts of strings."""
+    with open(path) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def save(fig, path):
+    """Write atomically like every capsph output: a temporary name, then a rename."""
+    tmp = os.path.join(os.path.dirname(path), f".{os.path.basename(path)}.tmp.{os.getpid()}")
+    fig.savefig(tmp, dpi=130, format="png")
+    os.replace(tmp, path)
+    plt.close(fig)
+
+
+def number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def probe_mean_angle(series_path):
+    """Time and probe-mean theta over the rows where every probe measured an angle."""
+    with open(series_path) as f:
+        rows = [line for line in f if not line.startswith("#")]
+    if len(rows) < 2:
+        return None, None
+    data = np.genfromtxt(rows, delimiter=",", names=True)
+    probes = [n[len("theta_"):] for n in data.dtype.names if n.startswith("theta_")]
+    if not probes:
+        return None, None
+    ok = np.ones(len(data), dtype=bool)
+    for p in probes:
+        ok &= np.isfinite(data["theta_" + p])
+        if "fit_points_" + p in data.dtype.names:
+            ok &= data["fit_points_" + p] > 0
+    theta = np.mean([data["theta_" + p] for p in probes], axis=0)
+    return data["time"][ok], theta[ok]
+
+
+def theta_vs_time(out, runs, figures):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    drawn = 0
+    for r in runs:
+        t, theta = probe_mean_angle(os.path.join(out, "runs", r["run"], "series.csv"))
+        if t is None or len(t) == 0:
+            continue
+        style = "-" if r["interfacial"] == "1" else "--"
+        ax.plot(t * 1e3, theta, style, lw=0.8, label=r["run"])
+        drawn += 1
+    ax.set_xlabel("t (ms)")
+    ax.set_ylabel("contact angle (deg)")
+    ax.set_title("probe-mean angle; solid: with eta*, dashed: without")
+    if drawn and drawn <= 16:
+        ax.legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    save(fig, os.path.join(figures, "theta_vs_time.png"))
+
+
+def theta_vs_ca(runs, figures):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for direction, marker in (("advancing", "^"), ("receding", "v")):
+        for interfacial, fill in (("1", "full"), ("0", "none")):
+            sel = [r for r in runs if r["direction"] == direction and r["interfacial"] == interfacial
+                   and r["quasi_static"] == "0" and number(r["ca"]) > 0]
+            if not sel:
+                continue
+            ca = [number(r["ca"]) for r in sel]
+            th = [number(r["theta_d_mean"]) for r in sel]
+            err = [number(r["theta_d_std"]) for r in sel]
+            label = f"{direction}, {'with' if interfacial == '1' else 'without'} eta*"
+            ax.errorbar(ca, th, yerr=err, fmt=marker, fillstyle=fill, capsize=2, label=label)
+    ax.set_xscale("log")
+    ax.set_xlabel("Ca = mu v / sigma")
+    ax.set_ylabel("dynamic angle theta_d (deg)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    save(fig, os.path.join(figures, "theta_vs_ca.png"))
+
+
+def fit_figure(runs, fits, direction, figures):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for interfacial, marker in (("1", "o"), ("0", "s")):
+        fit = next((f for f in fits if f["direction"] == direction
+                    and f["interfacial"] == interfacial), None)
+        if fit is None:
+            continue
+        theta_s = math.radians(number(fit["theta_s"]))
+        sel = [r for r in runs if r["direction"] == direction and r["interfacial"] == interfacial
+               and r["quasi_static"] == "0" and r["steady"] == "1"]
+        ca = np.array([number(r["ca"]) for r in sel])
+        y = np.array([abs(math.cos(theta_s) - math.cos(math.radians(number(r["theta_d_mean"]))))
+                      for r in sel])
+        keep = (ca > 0) & (y > 0) & np.isfinite(ca) & np.isfinite(y)
+        word = "with" if interfacial == "1" else "without"
+        if keep.any():
+            ax.plot(ca[keep], y[keep], marker, fillstyle="none", label=f"{word} eta*")
+        A, B = number(fit["A"]), number(fit["B"])
+        if keep.sum() >= 2 and math.isfinite(A) and math.isfinite(B):
+            xs = np.geomspace(ca[keep].min(), ca[keep].max(), 50)
+            ax.plot(xs, A * xs ** B, "-" if interfacial == "1" else "--",
+                    label=f"A = {A:.3g}, B = {B:.3f} +- {number(fit['B_err']):.3f} ({word})")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("Ca")
+    ax.set_ylabel("|cos theta_s - cos theta_d|")
+    ax.set_title(direction)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    save(fig, os.path.join(figures, f"fit_{direction}.png"))
+
+
+def tube_snapshot(out, runs, figures):
+    """Last snapshot of the slowest advancing run (or any run that has snapshots)."""
+    import h5py
+
+    candidates = sorted(runs, key=lambda r: (r["quasi_static"], r["direction"] != "advancing",
+                                             number(r["substrate_speed"])))
+    for r in candidates:
+        snaps = sorted(glob.glob(os.path.join(out, "runs", r["run"], "snapshots", "snap_*.h5")))
+        if not snaps:
+            continue
+        with h5py.File(snaps[-1], "r") as f:
+            x, y = f["fields/x"][:], f["fields/y"][:]
+            kind, material = f["fields/kind"][:], f["fields/material"][:]
+            time = float(f.attrs["time"])
+        fig, ax = plt.subplots(figsize=(4.5, 7))
+        for k, m in sorted(set(zip(kind.tolist(), material.tolist()))):
+            sel = (kind == k) & (material == m)
+            ax.scatter(x[sel] * 1e3, y[sel] * 1e3, s=2,
+                       label=f"{'fluid' if k == 0 else 'solid'}, material {m}")
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (mm)")
+        ax.set_ylabel("y (mm)")
+        ax.set_title(f"{r['run']}, t = {time * 1e3:.2f} ms")
+        ax.legend(fontsize=7, markerscale=4)
+        fig.tight_layout()
+        save(fig, os.path.join(figures, "tube_snapshot.png"))
+        return
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    out = sys.argv[1]
+    figures = os.path.join(out, "figures")
+    os.makedirs(figures, exist_ok=True)
+    runs = read_csv(os.path.join(out, "study.csv"))
+    fits = read_csv(os.path.join(out, "fits.csv"))
+    theta_vs_time(out, runs, figures)
+    theta_vs_ca(runs, figures)
+    for direction in ("advancing", "receding"):
+        fit_figure(runs, fits, direction, figures)
+    tube_snapshot(out, runs, figures)
+    print("figures written to", figures)
+
+
+if __name__ == "__main__":
+    main()

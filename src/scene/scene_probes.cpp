@@ -1,0 +1,62 @@
+#include "scene/scene_probes.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <set>
+
+namespace capsph::detail {
+
+namespace {
+
+// A probe's name becomes part of CSV column names: keep it to letters, digits and '_'.
+bool column_safe(const std::string& name) {
+  for (const char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return !name.empty();
+}
+
+Vec2 unit_vector(const Table& t, const std::string& key) {
+  const Vec2 v = t.vec2(key, "");
+  const Real length = std::hypot(v[0], v[1]);
+  if (!(length > 0)) t.fail(key, "expected a non-zero direction [x, y], got [0, 0]");
+  return {v[0] / length, v[1] / length};
+}
+
+}  // namespace
+
+void read_contact_angle_probes(const Table& top, Scene& scene) {
+  std::set<std::string> names;
+  const Real h = scene.smoothing_length();
+  for (const Table& t :
+       top.tables("contact_angle", "[[contact_angle]]",
+                  {"name", "wall_point", "wall_normal", "liquid_direction", "window"})) {
+    ContactAngleProbe p;
+    p.where = t.where();
+    p.name = t.string("name");
+    if (!column_safe(p.name))
+      t.fail("name", "expected letters, digits and '_' only (the name is part of the time "
+                     "series' column names), got '" + p.name + "'");
+    if (!names.insert(p.name).second)
+      t.fail("name", "another [[contact_angle]] probe is already named '" + p.name + "'");
+    p.wall_point = t.vec2("wall_point", "m");
+    p.wall_normal = unit_vector(t, "wall_normal");
+    p.liquid_direction = unit_vector(t, "liquid_direction");
+    const Real along = p.wall_normal[0] * p.liquid_direction[0] +
+                       p.wall_normal[1] * p.liquid_direction[1];
+    if (std::fabs(along) > 1e-6)
+      t.fail("liquid_direction", "expected a direction along the wall (perpendicular to "
+                                 "wall_normal), got one at cos = " + format_real(along) +
+                                 " to the normal");
+    // Default window [2h, 8h]: closer than 2h the missing neighbours beyond the wall bend the
+    // level set (tests/analysis/test_contact_angle.cpp measures it).
+    const Vec2 window = t.vec2("window", "m", Vec2{2 * h, 8 * h});
+    if (!(window[0] >= 0) || !(window[1] > window[0]))
+      t.fail("window", "expected [near, far] with 0 <= near < far (m from the wall), got [" +
+                           format_real(window[0]) + ", " + format_real(window[1]) + "]");
+    p.near = window[0];
+    p.far = window[1];
+    scene.contact_angle_probes.push_back(p);
+  }
+}
+
+}  // namespace capsph::detail

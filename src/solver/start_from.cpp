@@ -1,0 +1,44 @@
+#include "solver/start_from.hpp"
+
+#include "scene/particle_builder.hpp"
+
+#include <string>
+#include <vector>
+
+namespace capsph {
+
+StartingPoint read_starting_point(const std::filesystem::path& path, const Scene& scene) {
+  const std::filesystem::path file =
+      std::filesystem::is_directory(path) ? checkpoint_path(path) : path;
+  Checkpoint from = read_checkpoint(file);
+  const auto built = build_particles(scene);
+  const std::string where = "cannot start from '" + file.string() + "': ";
+  if (from.state.size() != built.size())
+    throw CheckpointError(where + "it holds " + std::to_string(from.state.size()) +
+                          " particles, scene '" + scene.file + "' builds " +
+                          std::to_string(built.size()));
+  // Built particles are numbered 0..n-1 in creation order; the checkpoint is in cell order.
+  std::vector<char> seen(built.size(), 0);
+  for (std::size_t i = 0; i < from.state.size(); ++i) {
+    const int id = from.state.id(i);
+    if (id < 0 || static_cast<std::size_t>(id) >= built.size() || seen[id])
+      throw CheckpointError(where + "particle ids are not those the scene builds (id " +
+                            std::to_string(id) + ")");
+    seen[id] = 1;
+    const char* differs = from.state.kind(i) != built.kind(id)           ? "kind"
+                          : from.state.material(i) != built.material(id) ? "material"
+                          : from.state.group(i) != built.group(id)       ? "motion group"
+                          : from.state.mass(i) != built.mass(id)         ? "mass"
+                                                                          : nullptr;
+    if (differs)
+      throw CheckpointError(where + "particle " + std::to_string(id) + " has another " + differs +
+                            " than scene '" + scene.file + "' gives it");
+  }
+  RestartPoint clock;
+  clock.time = from.solver.time;
+  clock.steps = from.solver.steps;
+  clock.dt = from.solver.dt;
+  return {from.state, clock};
+}
+
+}  // namespace capsph

@@ -1,0 +1,44 @@
+#include "study/run_cache.hpp"
+
+#include <toml.hpp>
+
+namespace capsph {
+
+CachedRun find_cached_run(const std::filesystem::path& run_dir, const std::string& scene_text,
+                          const std::string& parameters) {
+  CachedRun c;
+  const std::filesystem::path record = run_dir / "run.toml";
+  std::error_code ec;
+  if (!std::filesystem::exists(record, ec)) {
+    c.reason = "no run.toml";
+    return c;
+  }
+  if (!std::filesystem::exists(run_dir / "series.csv", ec)) {
+    c.reason = "no series.csv";
+    return c;
+  }
+  try {
+    const toml::value v = toml::parse(record.string());
+    const std::string status = toml::find<std::string>(v, "summary", "status");
+    if (status != "completed") {
+      c.reason = "status: " + status;
+      return c;
+    }
+    if (toml::find<std::string>(v, "run", "scene_text") != scene_text) {
+      c.reason = "the scene file changed";
+      return c;
+    }
+    if (toml::find<std::string>(v, "run", "parameters") != parameters) {
+      c.reason = "other parameters or overrides";
+      return c;
+    }
+    c.wall_time = toml::find<double>(v, "summary", "wall_time");
+  } catch (const std::exception& e) {
+    c.reason = std::string("unreadable run.toml: ") + e.what();
+    return c;
+  }
+  c.reusable = true;
+  return c;
+}
+
+}  // namespace capsph

@@ -1,0 +1,38 @@
+#include "study/steady_angle.hpp"
+
+#include "study/least_squares_line.hpp"
+
+#include <cmath>
+
+namespace capsph {
+
+WindowStatistics window_statistics(const std::vector<double>& t, const std::vector<double>& value,
+                                   double begin, double end, double tolerance) {
+  WindowStatistics w;
+  w.begin = begin;
+  w.end = end;
+  std::vector<double> ts, vs;
+  for (std::size_t i = 0; i < t.size() && i < value.size(); ++i)
+    if (t[i] >= begin && t[i] <= end && std::isfinite(value[i])) {
+      ts.push_back(t[i]);
+      vs.push_back(value[i]);
+    }
+  w.samples = ts.size();
+  if (ts.empty()) {
+    w.mean = w.std_dev = w.slope = w.trend_change = std::nan("");
+    return w;
+  }
+  double sum = 0;
+  for (double v : vs) sum += v;
+  w.mean = sum / static_cast<double>(vs.size());
+  double squares = 0;
+  for (double v : vs) squares += (v - w.mean) * (v - w.mean);
+  w.std_dev = vs.size() > 1 ? std::sqrt(squares / static_cast<double>(vs.size() - 1)) : 0;
+  const LeastSquaresLine line = fit_least_squares_line(ts, vs);
+  w.slope = line.valid ? line.slope : 0;
+  w.trend_change = w.slope * (end - begin);
+  w.steady = w.samples >= 3 && std::fabs(w.trend_change) < tolerance;
+  return w;
+}
+
+}  // namespace capsph

@@ -1,0 +1,23 @@
+#pragma once
+// The contact angle over the last part of a phase: its mean and spread, and whether it has
+// stopped changing. "Steady" means the least-squares trend of theta over the window changes it
+// by less than a tolerance (degrees) from the window's start to its end: an angle still
+// relaxing towards its dynamic value shows a trend, a steady one only scatter.
+#include <vector>
+
+namespace capsph {
+
+struct WindowStatistics {
+  double begin = 0, end = 0;   // the window [begin, end] (s)
+  std::size_t samples = 0;     // rows inside it
+  double mean = 0, std_dev = 0;  // of the value (std: sample standard deviation, n - 1)
+  double slope = 0;            // least-squares d value / dt
+  double trend_change = 0;     // slope * (end - begin): the change the trend makes over the window
+  bool steady = false;         // >= 3 samples and |trend_change| < tolerance
+};
+
+// Statistics of value(t) over the rows with begin <= t <= end.
+WindowStatistics window_statistics(const std::vector<double>& t, const std::vector<double>& value,
+                                   double begin, double end, double tolerance);
+
+}  // namespace capsph

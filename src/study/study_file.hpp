@@ -1,0 +1,49 @@
+#pragma once
+// The study file (docs/study.md): which scene the dynamic-contact-angle study runs, at which
+// substrate speeds, in which directions, with and without the interfacial viscous force, and how
+// each run is measured. Read with the scene reader's typed tables (scene/scene_toml.hpp), so a
+// bad study file is reported like a bad scene: "file:line: key 'study.speeds[1]': expected ...",
+// as a SceneError (exit code 2), before anything runs or is written.
+#include <string>
+#include <vector>
+
+namespace capsph {
+
+enum class StudyDirection { advancing, receding };  // substrate up (+y) / down (-y)
+const char* direction_name(StudyDirection d);
+
+// A slow move over a short distance, then rest: the angle the contact line keeps at rest after
+// advancing or receding (the quasi-static angle theta_s of the fit for that direction).
+struct QuasiStaticSettings {
+  bool enabled = false;
+  double speed = 0;   // m/s
+  double travel = 0;  // m
+  double hold = 0;    // s of rest after the move
+};
+
+struct StudyConfig {
+  std::string file;        // the study file, as given
+  std::string name;        // names nothing on disk; printed and recorded
+  std::string scene;       // the base scene, resolved against the study file's directory
+  int jobs = 0;            // concurrent runs; 0 = the number of cores
+  int threads = 1;         // --threads of every run
+  std::vector<std::string> probes;  // contact-angle probes: series columns theta_<probe>, ...
+  int motion = 0;          // index of the [[motion]] that moves the substrate
+  double viscosity = 0;        // mu (Pa s) of Ca = mu |v| / sigma
+  double surface_tension = 0;  // sigma (N/m)
+  double relax = 0;            // s at rest before the substrate moves
+  double ramp = 0;             // s, linear ramp of the substrate velocity
+  std::vector<double> speeds;  // m/s, substrate speed magnitudes
+  double travel = 0;           // m of substrate travel per run ...
+  double max_move_time = 0;    // ... but at most this long (s)
+  std::vector<StudyDirection> directions;
+  std::vector<bool> interfacial;  // with (true) / without (false) the interfacial viscous force
+  QuasiStaticSettings quasi_static;
+  double steady_window = 0.3;     // fraction of a phase, at its end, that is averaged
+  double steady_tolerance = 2.0;  // degrees: allowed change of the linear trend over the window
+};
+
+// Reads and checks a study file. Throws SceneError naming the file, the line and the key.
+StudyConfig read_study_file(const std::string& path);
+
+}  // namespace capsph

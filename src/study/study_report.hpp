@@ -1,0 +1,64 @@
+#pragma once
+// The study's results: one row per run (study.csv), one power-law fit per direction with and
+// without the interfacial force (fits.csv), and a human-readable summary (summary.txt, also
+// printed). Every file is written atomically and starts with the run metadata (scene, the
+// study's resolved settings, code version, backend) as in output/run_info.hpp.
+#include "output/run_info.hpp"
+#include "study/power_law_fit.hpp"
+#include "study/run_analysis.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace capsph {
+
+struct StudyRunResult {
+  StudyRun run;
+  bool completed = false;  // a completed run record (now or reused)
+  bool reused = false;     // not rerun: its directory already held this run
+  int exit_code = 0;       // of the child, when it ran and failed
+  std::string log;         // <run>/log.txt
+  double wall_seconds = 0; // of the run (its record's wall_time)
+  RunMeasurement measured;
+
+  // Ca = mu |v| / sigma with the measured contact-line speed.
+  double capillary_number(const StudyConfig& c) const;
+};
+
+struct StudyFit {
+  StudyDirection direction = StudyDirection::advancing;
+  bool interfacial = true;
+  double theta_s = 0;          // degrees, the reference angle of |cos theta_s - cos theta_d|
+  std::string theta_s_source;  // "quasi_static" or "relaxed" (mean static angle of the runs)
+  PowerLawFit fit;
+};
+
+// One fit per (direction, with/without) of the study, over its steady, measured runs.
+std::vector<StudyFit> fit_study(const std::vector<StudyRunResult>& results,
+                                const StudyConfig& config);
+
+// The study's settings as TOML (recorded as the `parameters` entry of every file).
+std::string describe_study(const StudyConfig& config);
+
+struct StudyTiming {
+  double wall_seconds = 0;  // whole study
+  int jobs = 1;             // allowed at once
+  int max_parallel = 0;     // observed at once
+  int ran = 0, reused = 0;  // runs started now / taken from earlier calls
+};
+
+std::string study_csv(const std::vector<StudyRunResult>& results, const StudyConfig& config,
+                      const RunInfo& info);
+std::string fits_csv(const std::vector<StudyFit>& fits, const RunInfo& info);
+std::string study_summary(const std::vector<StudyRunResult>& results,
+                          const std::vector<StudyFit>& fits, const StudyConfig& config,
+                          const StudyTiming& timing);
+
+// Writes study.csv, fits.csv and summary.txt into `out` atomically.
+void write_study_report(const std::filesystem::path& out,
+                        const std::vector<StudyRunResult>& results,
+                        const std::vector<StudyFit>& fits, const StudyConfig& config,
+                        const StudyTiming& timing, const RunInfo& info);
+
+}  // namespace capsph
