@@ -22,18 +22,6 @@ namespace capsph {
 
 namespace {
 
-// FNV-1a: a stable fingerprint of the calibration's inputs (not a security hash).
-std::string fingerprint(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
 // What the result depends on: the resolved scene without provenance, the radii, the code.
 std::string inputs_of(const Scene& scene, const std::vector<double>& radii) {
   Scene anonymous = scene;
@@ -250,7 +238,7 @@ int calibrate_command(const CalibrateArguments& args, std::ostream& out) {
   if (args.contact_angle || is_sessile_scene(scene))
     return calibrate_contact_angle_command(args, scene, out);
   const std::string inputs = inputs_of(scene, args.radii);
-  const std::string key = fingerprint(inputs);
+  const std::string key = inputs_fingerprint(inputs);
   const std::filesystem::path file =
       args.out.empty() ? std::filesystem::path("output/calibration") / (scene.name + ".toml")
                        : std::filesystem::path(args.out);

@@ -10,6 +10,11 @@ namespace capsph {
 StartingPoint read_starting_point(const std::filesystem::path& path, const Scene& scene) {
   const std::filesystem::path file =
       std::filesystem::is_directory(path) ? checkpoint_path(path) : path;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw CheckpointError("cannot start from '" + path.string() + "': no checkpoint file '" +
+                          file.string() + "' (--start-from names a checkpoint.h5 or the output "
+                          "directory of a run that wrote one)");
   Checkpoint from = read_checkpoint(file);
   const auto built = build_particles(scene);
   const std::string where = "cannot start from '" + file.string() + "': ";

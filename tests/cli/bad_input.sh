@@ -24,6 +24,18 @@ tried=$((tried + 1))
 if [ $rc -ne 1 ] || ! grep -q "/proc/capsph-cannot-write" "$work/stderr"; then
   echo "FAIL unwritable output: exit $rc"; cat "$work/stderr"; failures=$((failures + 1))
 fi
+# --start-from a checkpoint that is missing, or of another set of particles: exit 2, the path in
+# the message, no output directory.
+tube=$(dirname "$0")/../../cases/tube_quick.toml
+"$capsph" run "$good" --out "$work/relax" --quiet --set time.max_steps=2 >/dev/null 2>&1
+for from in "$work/no_such_run" "$work/relax"; do
+  tried=$((tried + 1))
+  "$capsph" run "$tube" --start-from "$from" --out "$work/branch" --quiet >"$work/stdout" 2>"$work/stderr"
+  rc=$?
+  if [ $rc -ne 2 ] || ! grep -q "$from" "$work/stderr" || [ -e "$work/branch" ]; then
+    echo "FAIL --start-from $from: exit $rc"; cat "$work/stderr"; failures=$((failures + 1))
+  fi
+done
 # A bad command line: exit 2.
 "$capsph" run "$good" --threads -3 >/dev/null 2>&1
 rc=$?
