@@ -14,7 +14,7 @@ says what it holds:
                     with the inviscid 2D period
   sessile_drop      sessile.png: the contact angle of both probes against time, and the final
                     angle against the requested one (--requested, one angle per sessile run in
-                    the order given; scripts/figures_sessile makes such runs)
+                    the order given; scripts/capillary_figures makes such runs)
 
 The interior pressure is measured as analysis/drop_analysis.hpp does: over the core (distance
 from the centre below half the radius), the mean EOS pressure, and the total mechanical

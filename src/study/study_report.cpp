@@ -180,6 +180,10 @@ std::string study_summary(const std::vector<StudyRunResult>& results,
     else
       std::snprintf(line, sizeof line, "; %s\n", f.fit.note.c_str());
     o << line;
+    // A power law through points that scatter about theta_s says nothing about the rate: flag
+    // it, so B = -1.2 +- 0.9 is not read as an exponent.
+    if (f.fit.fitted && (std::fabs(f.fit.B) < 2 * f.fit.B_error || f.fit.r_squared < 0.5))
+      o << "    no significant dependence on Ca: |B| < 2 standard errors or R^2 < 0.5\n";
   }
   std::snprintf(line, sizeof line,
                 "wall time %.1f s; %d runs ran (%d reused), up to %d at once (jobs = %d)\n",
