@@ -1,5 +1,7 @@
 #include "study/run_cache.hpp"
 
+#include "core/version.hpp"
+
 #include <toml.hpp>
 
 namespace capsph {
@@ -30,6 +32,12 @@ CachedRun find_cached_run(const std::filesystem::path& run_dir, const std::strin
     }
     if (toml::find<std::string>(v, "run", "parameters") != parameters) {
       c.reason = "other parameters or overrides";
+      return c;
+    }
+    // Results of another build are not this build's results.
+    if (toml::find<std::string>(v, "run", "code_version") != version_string() ||
+        toml::find<std::string>(v, "run", "git_description") != git_description()) {
+      c.reason = "written by another capsph build";
       return c;
     }
     c.wall_time = toml::find<double>(v, "summary", "wall_time");

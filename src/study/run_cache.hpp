@@ -1,8 +1,10 @@
 #pragma once
 // Reuse of finished runs: a run directory whose run.toml records a completed run of the same
 // scene text and the same resolved parameters (which include the --set overrides and the scene
-// path, scene/scene_description.hpp) holds the result the study would compute again, so the run
-// is skipped. The code version is not compared: after changing the solver, rerun with --force.
+// path, scene/scene_description.hpp), written by this very build (code version and git
+// description), holds the result the study would compute again, so the run is skipped. A build
+// from a modified tree records "<commit>-dirty" whatever the modification: after changing the
+// solver without committing, rerun with --force.
 #include <filesystem>
 #include <string>
 
