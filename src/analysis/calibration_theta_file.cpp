@@ -2,6 +2,8 @@
 // scenes read through [[pair_force.strength]] contact_angle / calibration.
 #include "analysis/calibration_theta.hpp"
 
+#include "scene/utf8_check.hpp"
+
 #include "core/version.hpp"
 #include "output/run_record.hpp"
 
@@ -9,6 +11,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -157,7 +161,13 @@ ThetaCalibration read_theta_calibration(const std::string& path) {
   const CalibrationFileReader in(path);
   toml::value root;
   try {
-    root = toml::parse(path);
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw std::runtime_error("cannot open it");
+    const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+    if (const std::string bad = describe_invalid_utf8(text); !bad.empty())
+      throw std::runtime_error(bad);
+    std::istringstream text_in(text);
+    root = toml::parse(text_in, path);
   } catch (const toml::syntax_error& e) {
     throw std::invalid_argument(path + ": not a valid TOML file (expected a calibration "
                                 "written by capsph calibrate --contact-angle):\n" + e.what());

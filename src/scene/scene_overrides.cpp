@@ -1,5 +1,7 @@
 #include "scene/scene_overrides.hpp"
 
+#include "scene/utf8_check.hpp"
+
 #include <cctype>
 #include <sstream>
 
@@ -76,6 +78,8 @@ class OverrideApplier {
 
   toml::value parse_value(const std::string& value_text) const {
     const std::string name = origin();
+    if (const std::string bad = describe_invalid_utf8(value_text); !bad.empty())
+      error(key_, "the value is " + bad);
     try {
       std::istringstream in("v = " + value_text + "\n");
       const toml::value parsed = toml::parse(in, name);

@@ -9,6 +9,7 @@
 #include "scene/scene_overrides.hpp"
 #include "scene/scene_probes.hpp"
 #include "scene/scene_toml.hpp"
+#include "scene/utf8_check.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -187,6 +188,8 @@ void check_particle_estimate(const Table& top, const Scene& scene) {
 Scene parse_scene(const std::string& text, const std::string& file,
                   const std::vector<std::string>& overrides) {
   const detail::ReadContext ctx{file};
+  if (const std::string bad = describe_invalid_utf8(text); !bad.empty())
+    throw make_scene_error(SourceLocation{file, 0, ""}, "cannot read the scene file: " + bad);
   toml::value root;
   try {
     std::istringstream in(text);

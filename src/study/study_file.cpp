@@ -1,5 +1,7 @@
 #include "study/study_file.hpp"
 
+#include "scene/utf8_check.hpp"
+
 #include "scene/scene_toml.hpp"
 
 #include <toml.hpp>
@@ -8,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace capsph {
@@ -141,9 +144,13 @@ StudyConfig read_study_file(const std::string& path) {
   const detail::ReadContext ctx{path};
   std::ifstream in(path, std::ios::binary);
   if (!in) throw make_scene_error(SourceLocation{path, 0, ""}, "cannot open the study file");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (const std::string bad = describe_invalid_utf8(text); !bad.empty())
+    throw make_scene_error(SourceLocation{path, 0, ""}, "cannot read the study file: " + bad);
   toml::value root;
   try {
-    root = toml::parse(in, path);
+    std::istringstream text_in(text);
+    root = toml::parse(text_in, path);
   } catch (const toml::syntax_error& e) {
     throw make_scene_error(SourceLocation{path, 0, ""}, std::string("TOML syntax: ") + e.what());
   }
