@@ -26,6 +26,7 @@ find_package(toml11 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 include(cmake/CapsphWarnings.cmake)
+include(cmake/CapsphArch.cmake)
 include(cmake/CapsphVersion.cmake)
 
 if(CAPSPH_ENABLE_FUZZING)

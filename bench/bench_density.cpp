@@ -2,9 +2,6 @@
 // order with its cell list built, as in the solver's step.
 #include "lattice_setup.hpp"
 #include "density/summation_density.hpp"
-#include "smoothing/gaussian.hpp"
-
-#include <benchmark/benchmark.h>
 
 namespace {
 
@@ -12,21 +9,13 @@ using namespace capsph;
 using namespace capsph::bench;
 
 void summation_density(benchmark::State& st) {
-  GaussianKernel kernel;
-  CellGrid grid;
-  ParticleState<Space> state;
-  CellList<Exec> cells;
-  const long long pairs =
-      prepare_lattice(static_cast<int>(st.range(0)), kernel, grid, state, cells, true);
-  run_timed(
-      st, [&] { compute_summation_density<Exec>(kernel, cells.view(), state); }, nullptr);
-  set_counters(st, state.size(), pairs, cells);
+  Lattice lat = make_lattice(static_cast<int>(st.range(0)));
+  run_timed(st, [&] { compute_summation_density<Exec>(lat.kernel, lat.cells.view(), lat.state); });
+  set_counters(st, lat.state.size(),
+               count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::density_pass),
+               lat.cells);
 }
 
 }  // namespace
 
-BENCHMARK(summation_density)
-    ->RangeMultiplier(10)
-    ->Range(1000, 1000000)
-    ->UseManualTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(summation_density)->Apply(lattice_sizes);

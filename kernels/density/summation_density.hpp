@@ -26,23 +26,41 @@ struct SummationDensity {
   IntView kind;
   Contributes contributes;
 
-  struct Accumulate {
+  // Sums the candidate runs, one accumulator per vector lane (pair_loop.hpp); the state is in
+  // the list's cell order.
+  struct Sum {
     const SummationDensity& f;
-    Real sum;
-    KOKKOS_INLINE_FUNCTION void operator()(const int j, Real, Real, const Real r2) {
-      if (f.contributes(f.kind, j)) sum += f.mass(j) * f.kernel.value(math::sqrt(r2));
+    Real xi, yi, cutoff2;
+    int n;
+    Real shift_x = 0, shift_y = 0;
+    Real lane_sum[simd_lanes] = {};
+
+    KOKKOS_FORCEINLINE_FUNCTION void operator()(const int begin, const int end, const Real sx,
+                                                const Real sy) {
+      shift_x = sx;
+      shift_y = sy;
+      for_each_lane(begin, end, n, *this);
+    }
+    KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
+      const Real rx = xi - (f.x(j) + shift_x);
+      const Real ry = yi - (f.y(j) + shift_y);
+      const Real r2 = rx * rx + ry * ry;
+      const Real w = f.mass(j) * f.kernel.value_sq(r2);
+      // & rather than &&: no branch, so the block vectorises.
+      lane_sum[lane] += (valid & (r2 < cutoff2) & f.contributes(f.kind, j)) ? w : Real(0);
     }
   };
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     const Real support = kernel.support();
-    Accumulate acc{*this, 0};
-    for_each_neighbour(cells, x, y, x(i), y(i), support * support, acc);
-    rho(i) = acc.sum;
+    Sum sum{*this, x(i), y(i), support * support, static_cast<int>(x.extent(0))};
+    for_each_candidate_range(cells, x(i), y(i), support, sum);
+    rho(i) = sum_lanes(sum.lane_sum);
   }
 };
 
-// Fills state.rho for particles [0, n) by summation over the cell list.
+// Fills state.rho for particles [0, n) by summation over the cell list; the state must be in
+// the list's cell order (CellList::reorder after build).
 template <class ExecSpace, class Kernel, class State>
 void compute_summation_density(const Kernel& kernel,
                                const CellListView<typename ExecSpace::memory_space>& cells,

@@ -9,10 +9,14 @@
 
 namespace capsph {
 
-// What a policy sees of one pair (i fluid, j any, j != i).
+// What a policy sees of one pair (i fluid, j any, j != i, r < the largest cut-off). Policies
+// compute without branches and multiply their result by their own range test, so the pair loop
+// vectorises; divisions by r are guarded (r = 0: two particles on one spot) so a masked-out
+// pair never makes an infinity that the mask would turn into NaN.
 struct CapillaryPair {
   int j;
-  bool j_solid;
+  Real solid_j;  // 1 if j is a solid particle, else 0 (a number, not a bool: GCC 12 vectorises
+                 // the loop only when its masks are numbers)
   Real rx, ry, r2, r;  // r_ij = x_i - x_j
   Real vx, vy;         // v_i - v_j
   Real m_i, m_j;
@@ -21,7 +25,7 @@ struct CapillaryPair {
 
 struct NoPairForce {
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return 0; }
-  KOKKOS_INLINE_FUNCTION void add(const CapillaryPair&, Real&, Real&) const {}
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair&, Real&, Real&) const {}
 };
 
 // F_ij = s_ab shape(r) e_ij on i, for fluid-fluid and fluid-solid pairs alike.
@@ -31,9 +35,10 @@ struct PairwiseForce {
   Kokkos::View<const Real*, MemorySpace> strength;  // num_materials^2
   int num_materials;
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return shape.range(); }
-  KOKKOS_INLINE_FUNCTION void add(const CapillaryPair& p, Real& ax, Real& ay) const {
-    if (p.r >= shape.range() || p.r == 0) return;
-    const Real f = strength(p.mat_i * num_materials + p.mat_j) * shape.value(p.r) / (p.r * p.m_i);
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair& p, Real& ax, Real& ay) const {
+    const Real acts = Real((p.r < shape.range()) & (p.r > 0));
+    const Real f = acts * strength(p.mat_i * num_materials + p.mat_j) * shape.value(p.r) /
+                   ((p.r + Real(p.r == 0)) * p.m_i);
     ax += f * p.rx;
     ay += f * p.ry;
   }
@@ -41,7 +46,7 @@ struct PairwiseForce {
 
 struct NoWallForce {
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return 0; }
-  KOKKOS_INLINE_FUNCTION void add(const CapillaryPair&, Real&, Real&) const {}
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair&, Real&, Real&) const {}
 };
 
 // Monaghan & Kajtar (2009): f = (K/beta) (r / |r|^2) Phi(q) 2 m_k/(m_a + m_k), q = |r|/h < 2,
@@ -49,13 +54,13 @@ struct NoWallForce {
 struct MonaghanKajtarWall {
   Real k_over_beta, h;
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return 2 * h; }
-  KOKKOS_INLINE_FUNCTION void add(const CapillaryPair& p, Real& ax, Real& ay) const {
-    if (!p.j_solid || p.r == 0) return;
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair& p, Real& ax, Real& ay) const {
     const Real q = p.r / h;
-    if (q >= 2) return;
+    const Real acts = p.solid_j * Real((p.r > 0) & (q < 2));
     const Real t = 2 - q, t2 = t * t;
     const Real phi = Real(1.77 / 32) * (1 + Real(2.5) * q + 2 * q * q) * t2 * t2 * t;
-    const Real f = k_over_beta * phi * 2 * p.m_j / ((p.m_i + p.m_j) * p.r2);
+    const Real f = acts * k_over_beta * phi * 2 * p.m_j /
+                   ((p.m_i + p.m_j) * (p.r2 + Real(p.r2 == 0)));
     ax += f * p.rx;
     ay += f * p.ry;
   }
@@ -63,7 +68,7 @@ struct MonaghanKajtarWall {
 
 struct NoInterfacialViscosity {
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return 0; }
-  KOKKOS_INLINE_FUNCTION void add(const CapillaryPair&, Real&, Real&) const {}
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair&, Real&, Real&) const {}
 };
 
 // The paper's interfacial viscous force: F_l = -2 eta* (v_l - v_s) per liquid-solid pair within
@@ -71,9 +76,8 @@ struct NoInterfacialViscosity {
 struct InterfacialViscousForce {
   Real eta, cut;
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return cut; }
-  KOKKOS_INLINE_FUNCTION void add(const CapillaryPair& p, Real& ax, Real& ay) const {
-    if (!p.j_solid || p.r > cut) return;
-    const Real f = -2 * eta / p.m_i;
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair& p, Real& ax, Real& ay) const {
+    const Real f = p.solid_j * Real(p.r <= cut) * (-2 * eta / p.m_i);
     ax += f * p.vx;
     ay += f * p.vy;
   }
@@ -93,31 +97,47 @@ struct CapillaryForces {
     return math::fmax(pair.cutoff(), math::fmax(wall.cutoff(), interfacial.cutoff()));
   }
 
-  struct Accumulate {
+  // Sums the candidate runs, one accumulator pair per vector lane (pair_loop.hpp); the state is
+  // in the list's cell order.
+  struct Sum {
     const CapillaryForces& f;
-    int i;
-    Real vxi, vyi, m_i;
+    int i, n;
+    Real xi, yi, cutoff2, vxi, vyi, m_i;
     int mat_i;
-    Real ax = 0, ay = 0;
-    KOKKOS_INLINE_FUNCTION void operator()(const int j, const Real rx, const Real ry,
-                                           const Real r2) {
-      if (j == i) return;
-      const CapillaryPair p{j,  f.kind(j) != static_cast<int>(ParticleKind::fluid),
+    Real shift_x = 0, shift_y = 0;
+    Real lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
+
+    KOKKOS_FORCEINLINE_FUNCTION void operator()(const int begin, const int end, const Real sx,
+                                                const Real sy) {
+      shift_x = sx;
+      shift_y = sy;
+      for_each_lane(begin, end, n, *this);
+    }
+    KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
+      const Real rx = xi - (f.x(j) + shift_x);
+      const Real ry = yi - (f.y(j) + shift_y);
+      const Real r2 = rx * rx + ry * ry;
+      const Real counts = Real(valid & (r2 < cutoff2) & (j != i));
+      const CapillaryPair p{j,  Real(f.kind(j) != static_cast<int>(ParticleKind::fluid)),
                             rx, ry, r2, math::sqrt(r2), vxi - f.vx(j), vyi - f.vy(j), m_i,
                             f.mass(j), mat_i, f.material(j)};
-      f.pair.add(p, ax, ay);
-      f.wall.add(p, ax, ay);
-      f.interfacial.add(p, ax, ay);
+      Real pair_ax = 0, pair_ay = 0;
+      f.pair.add(p, pair_ax, pair_ay);
+      f.wall.add(p, pair_ax, pair_ay);
+      f.interfacial.add(p, pair_ax, pair_ay);
+      lane_ax[lane] += counts * pair_ax;
+      lane_ay[lane] += counts * pair_ay;
     }
   };
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     if (kind(i) != static_cast<int>(ParticleKind::fluid)) return;
-    Accumulate acc{*this, i, vx(i), vy(i), mass(i), material(i)};
     const Real c = cutoff();
-    for_each_neighbour(cells, x, y, x(i), y(i), c * c, acc);
-    ax(i) += acc.ax;
-    ay(i) += acc.ay;
+    Sum sum{*this, i, static_cast<int>(x.extent(0)), x(i), y(i), c * c, vx(i), vy(i), mass(i),
+            material(i)};
+    for_each_candidate_range(cells, x(i), y(i), c, sum);
+    ax(i) += sum_lanes(sum.lane_ax);
+    ay(i) += sum_lanes(sum.lane_ay);
   }
 };
 

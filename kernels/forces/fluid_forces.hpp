@@ -15,15 +15,16 @@
 
 namespace capsph {
 
-// What a viscosity policy sees of one pair.
+// What a viscosity policy sees of one pair. Policies compute without branches (selects), so
+// the pair loop vectorises.
 struct PairState {
   int j;
   Real rx, ry, r2;     // r_ij = x_i - x_j
   Real vx, vy;         // v_ij = v_i - v_j
   Real gx, gy;         // grad_i W_ij
   Real rho_i, rho_j;
-  const MaterialParams* mat_i;
-  const MaterialParams* mat_j;
+  Real c_i, c_j;       // sound speeds
+  Real mu_i, mu_j;     // dynamic viscosities
 };
 
 struct NoViscosity {
@@ -37,11 +38,11 @@ struct ArtificialViscosity {
   Real alpha, beta, h;
   KOKKOS_INLINE_FUNCTION Real artificial(const PairState& s) const {
     const Real vr = s.vx * s.rx + s.vy * s.ry;
-    if (vr >= 0) return 0;
     const Real mu = h * vr / (s.r2 + Real(0.01) * h * h);
-    const Real cbar = Real(0.5) * (s.mat_i->sound_speed + s.mat_j->sound_speed);
+    const Real cbar = Real(0.5) * (s.c_i + s.c_j);
     const Real rhobar = Real(0.5) * (s.rho_i + s.rho_j);
-    return (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+    // Multiplied by the approach test rather than selected: GCC 12 does not vectorise the select.
+    return Real(vr < 0) * (-alpha * cbar * mu + beta * mu * mu) / rhobar;
   }
   KOKKOS_INLINE_FUNCTION void laminar(const PairState&, Real, Real&, Real&) const {}
 };
@@ -61,17 +62,16 @@ struct LaminarViscosity {
   KOKKOS_INLINE_FUNCTION Real artificial(const PairState&) const { return 0; }
   KOKKOS_INLINE_FUNCTION void laminar(const PairState& s, Real mj, Real& ax, Real& ay) const {
     const Real rdotg = s.rx * s.gx + s.ry * s.gy;
-    Real coef = mj * (s.mat_i->viscosity + s.mat_j->viscosity) * rdotg /
-                (s.rho_i * s.rho_j * (s.r2 + Real(0.01) * h * h));
+    const Real coef = mj * (s.mu_i + s.mu_j) * rdotg /
+                      (s.rho_i * s.rho_j * (s.r2 + Real(0.01) * h * h));
+    // Wall particles (depth > 0) extrapolate; fluid ones (depth 0) take beta = 1.
+    constexpr Real beta_max = Real(4);
     const Real depth_j = surface_depth(s.j);
-    if (depth_j > 0) {
-      constexpr Real beta_max = Real(4);
-      const Real d_i = s.rx * surface_nx(s.j) + s.ry * surface_ny(s.j) - depth_j;
-      const Real beta = d_i > depth_j / (beta_max - 1) ? 1 + depth_j / d_i : beta_max;
-      coef *= beta;
-    }
-    ax += coef * s.vx;
-    ay += coef * s.vy;
+    const Real d_i = s.rx * surface_nx(s.j) + s.ry * surface_ny(s.j) - depth_j;
+    const Real beta_wall = d_i > depth_j / (beta_max - 1) ? 1 + depth_j / d_i : beta_max;
+    const Real beta = depth_j > 0 ? beta_wall : Real(1);
+    ax += coef * beta * s.vx;
+    ay += coef * beta * s.vy;
   }
 };
 
@@ -102,26 +102,40 @@ struct FluidForces {
   Real gravity_x, gravity_y;
   bool include_solids;  // false with repulsive walls: solids act only through wall forces
 
-  struct Accumulate {
+  // Sums the candidate runs, one accumulator pair per vector lane (pair_loop.hpp); the state is
+  // in the list's cell order.
+  struct Sum {
     const FluidForces& f;
-    int i;
-    Real vxi, vyi, rho_i, p_term_i;
-    const MaterialParams* mat_i;
-    Real ax = 0, ay = 0;
+    int i, n;
+    Real xi, yi, cutoff2, vxi, vyi, rho_i, p_term_i, c_i, mu_i;
+    Real shift_x = 0, shift_y = 0;
+    Real lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
 
-    KOKKOS_INLINE_FUNCTION void operator()(const int j, const Real rx, const Real ry,
-                                           const Real r2) {
-      if (j == i) return;
-      if (!f.include_solids && f.kind(j) != static_cast<int>(ParticleKind::fluid)) return;
-      const Real r = math::sqrt(r2);
-      const Real gf = f.kernel.gradient_factor(r);
-      PairState s{j,     rx,       ry,    r2, vxi - f.vx(j), vyi - f.vy(j), rx * gf, ry * gf,
-                  rho_i, f.rho(j), mat_i, &f.materials(f.material(j))};
+    KOKKOS_FORCEINLINE_FUNCTION void operator()(const int begin, const int end, const Real sx,
+                                                const Real sy) {
+      shift_x = sx;
+      shift_y = sy;
+      for_each_lane(begin, end, n, *this);
+    }
+    KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
+      const Real rx = xi - (f.x(j) + shift_x);
+      const Real ry = yi - (f.y(j) + shift_y);
+      const Real r2 = rx * rx + ry * ry;
+      // & and |, not && and ||: no branches, so the block vectorises.
+      const bool counts =
+          valid & (r2 < cutoff2) & (j != i) &
+          (f.include_solids | (f.kind(j) == static_cast<int>(ParticleKind::fluid)));
+      const Real gf = f.kernel.gradient_factor_sq(r2);
+      const MaterialParams& mat_j = f.materials(f.material(j));
+      const PairState s{j,       rx,      ry,    r2,       vxi - f.vx(j),     vyi - f.vy(j),
+                        rx * gf, ry * gf, rho_i, f.rho(j), c_i,               mat_j.sound_speed,
+                        mu_i,    mat_j.viscosity};
       const Real mj = f.mass(j);
       const Real pij = p_term_i + f.p(j) / (s.rho_j * s.rho_j) + f.viscosity.artificial(s);
-      ax -= mj * pij * s.gx;
-      ay -= mj * pij * s.gy;
-      f.viscosity.laminar(s, mj, ax, ay);
+      Real pair_ax = -mj * pij * s.gx, pair_ay = -mj * pij * s.gy;
+      f.viscosity.laminar(s, mj, pair_ax, pair_ay);
+      lane_ax[lane] += counts ? pair_ax : Real(0);
+      lane_ay[lane] += counts ? pair_ay : Real(0);
     }
   };
 
@@ -132,12 +146,13 @@ struct FluidForces {
       return;
     }
     const Real rho_i = rho(i);
-    Accumulate acc{*this, i, vx(i), vy(i), rho_i, p(i) / (rho_i * rho_i),
-                   &materials(material(i))};
+    const MaterialParams& mat_i = materials(material(i));
     const Real support = kernel.support();
-    for_each_neighbour(cells, x, y, x(i), y(i), support * support, acc);
-    ax(i) = acc.ax + gravity_x;
-    ay(i) = acc.ay + gravity_y;
+    Sum sum{*this, i, static_cast<int>(x.extent(0)), x(i), y(i), support * support, vx(i), vy(i),
+            rho_i, p(i) / (rho_i * rho_i), mat_i.sound_speed, mat_i.viscosity};
+    for_each_candidate_range(cells, x(i), y(i), support, sum);
+    ax(i) = sum_lanes(sum.lane_ax) + gravity_x;
+    ay(i) = sum_lanes(sum.lane_ay) + gravity_y;
   }
 };
 

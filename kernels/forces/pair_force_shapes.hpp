@@ -14,7 +14,7 @@ struct CosinePairForce {
   explicit CosinePairForce(Real range)
       : h_p(range), k(3 * Real(3.14159265358979323846) / (2 * range)) {}
   KOKKOS_INLINE_FUNCTION Real range() const { return h_p; }
-  KOKKOS_INLINE_FUNCTION Real value(const Real r) const {
+  KOKKOS_FORCEINLINE_FUNCTION Real value(const Real r) const {
     return r <= h_p ? math::cos(k * r) : Real(0);
   }
 };
@@ -27,16 +27,15 @@ struct SplinePairForce {
   SplinePairForce() = default;
   SplinePairForce(Real range, Real ratio, Real repulsion, Real attraction)
       : h2(range), h1(ratio * range), a(repulsion), b(attraction) {}
-  KOKKOS_INLINE_FUNCTION static Real psi(const Real q) {
-    if (q < Real(0.5)) return 1 - 6 * q * q + 6 * q * q * q;
-    if (q < 1) {
-      const Real t = 1 - q;
-      return 2 * t * t * t;
-    }
-    return 0;
+  // Both pieces computed and masked, not branched: the capillary pair loop vectorises.
+  KOKKOS_FORCEINLINE_FUNCTION static Real psi(const Real q) {
+    const Real inner = 1 - 6 * q * q + 6 * q * q * q;
+    const Real t = 1 - q;
+    const Real outer = 2 * t * t * t;
+    return inner * Real(q < Real(0.5)) + outer * Real((q >= Real(0.5)) & (q < 1));
   }
   KOKKOS_INLINE_FUNCTION Real range() const { return h2; }
-  KOKKOS_INLINE_FUNCTION Real value(const Real r) const {
+  KOKKOS_FORCEINLINE_FUNCTION Real value(const Real r) const {
     return a * psi(r / h1) - b * psi(r / h2);
   }
 };

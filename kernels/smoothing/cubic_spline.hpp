@@ -18,8 +18,13 @@ struct CubicSplineKernel {
         norm(10 / (7 * Real(3.14159265358979323846) * smoothing_length * smoothing_length)) {}
 
   KOKKOS_INLINE_FUNCTION Real support() const { return support_factor * h; }
+  // From r^2, the form the pair loops call (the Gaussian's needs no square root).
+  KOKKOS_FORCEINLINE_FUNCTION Real value_sq(const Real r2) const { return value(math::sqrt(r2)); }
+  KOKKOS_FORCEINLINE_FUNCTION Real gradient_factor_sq(const Real r2) const {
+    return gradient_factor(math::sqrt(r2));
+  }
 
-  KOKKOS_INLINE_FUNCTION Real value(const Real r) const {
+  KOKKOS_FORCEINLINE_FUNCTION Real value(const Real r) const {
     const Real q = r * inv_h;
     if (q < 1) return norm * (1 - Real(1.5) * q * q + Real(0.75) * q * q * q);
     if (q < 2) {
@@ -29,7 +34,7 @@ struct CubicSplineKernel {
     return 0;
   }
   // (1/r) dW/dr: dW/dq = norm (-3q + 2.25q^2) for q < 1 and -0.75 norm (2 - q)^2 for q < 2.
-  KOKKOS_INLINE_FUNCTION Real gradient_factor(const Real r) const {
+  KOKKOS_FORCEINLINE_FUNCTION Real gradient_factor(const Real r) const {
     const Real q = r * inv_h;
     const Real inv_h2 = inv_h * inv_h;
     if (q < 1) return norm * inv_h2 * (-3 + Real(2.25) * q);

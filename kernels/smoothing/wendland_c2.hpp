@@ -17,8 +17,13 @@ struct WendlandC2Kernel {
         norm(7 / (4 * Real(3.14159265358979323846) * smoothing_length * smoothing_length)) {}
 
   KOKKOS_INLINE_FUNCTION Real support() const { return support_factor * h; }
+  // From r^2, the form the pair loops call (the Gaussian's needs no square root).
+  KOKKOS_FORCEINLINE_FUNCTION Real value_sq(const Real r2) const { return value(math::sqrt(r2)); }
+  KOKKOS_FORCEINLINE_FUNCTION Real gradient_factor_sq(const Real r2) const {
+    return gradient_factor(math::sqrt(r2));
+  }
 
-  KOKKOS_INLINE_FUNCTION Real value(const Real r) const {
+  KOKKOS_FORCEINLINE_FUNCTION Real value(const Real r) const {
     const Real q = r * inv_h;
     if (q >= 2) return 0;
     const Real t = 1 - Real(0.5) * q;
@@ -26,7 +31,7 @@ struct WendlandC2Kernel {
     return norm * t2 * t2 * (2 * q + 1);
   }
   // dW/dq = -5 q norm (1 - q/2)^3, so (1/r) dW/dr = -5 norm (1 - q/2)^3 / h^2.
-  KOKKOS_INLINE_FUNCTION Real gradient_factor(const Real r) const {
+  KOKKOS_FORCEINLINE_FUNCTION Real gradient_factor(const Real r) const {
     const Real q = r * inv_h;
     if (q >= 2) return 0;
     const Real t = 1 - Real(0.5) * q;

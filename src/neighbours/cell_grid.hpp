@@ -1,9 +1,10 @@
 #pragma once
 // The uniform grid of cells behind the neighbour search, as a plain struct kernels can copy.
 //
-// Cells are at least as wide as the largest cut-off any kernel uses, so every neighbour of a
-// particle lies in the 3x3 stencil of cells around it. In a periodic direction the cells tile the
-// period exactly and there must be at least 3 of them, so no cell appears twice in a stencil.
+// Cells are a chosen size up to the largest cut-off any kernel uses; the pair loop walks as many
+// cells as a cut-off spans (src/neighbours/pair_loop.hpp). In a periodic direction the cells
+// tile the period exactly, and the period must be longer than the span of the largest cut-off
+// (2 cut-offs plus a cell), so no cell is visited twice.
 //
 // Particles outside the domain: in a periodic direction positions are wrapped into the period;
 // in a bounded direction a particle beyond the domain is *flagged* (CellList::build reports it,
@@ -28,7 +29,11 @@ struct CellGrid {
   int nx = 1, ny = 1;
   bool periodic_x = false, periodic_y = false;
 
-  Real cutoff = 0;  // the largest cut-off the grid was made for (cells are slightly wider)
+  Real cutoff = 0;  // the largest cut-off the grid was made for
+
+  // Relative widening of a searched span: binning rounds (x - x0) / size, which can move a
+  // particle an ulp or so across a cell edge.
+  static constexpr Real search_margin = 1e-9;
 
   KOKKOS_INLINE_FUNCTION int num_cells() const { return nx * ny; }
 
@@ -63,8 +68,15 @@ struct CellGrid {
   Real max_cutoff() const { return cutoff; }
 };
 
-// Builds the grid for a domain box and the largest cut-off in use. Throws std::invalid_argument
-// with the reason when the domain cannot hold a valid grid (empty box, too small a period).
+// Cells per SPH support in the solver's grid: 2 was fastest on the dam break (1 thread, CPU
+// seconds for 0.01 s: 1 cell 2.74 s, 2 cells 2.61 s, 3 cells 2.87 s; docs/performance.md).
+constexpr int cells_per_support = 2;
+
+// Builds the grid for a domain box and the largest cut-off in use, with cells of at least
+// cell_size (<= max_cutoff; default: the cut-off). Throws std::invalid_argument with the reason
+// when the domain cannot hold a valid grid (empty box, too small a period).
 CellGrid make_cell_grid(const Box& domain, Real max_cutoff, bool periodic_x, bool periodic_y);
+CellGrid make_cell_grid(const Box& domain, Real max_cutoff, bool periodic_x, bool periodic_y,
+                        Real cell_size);
 
 }  // namespace capsph

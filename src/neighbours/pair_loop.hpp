@@ -1,62 +1,153 @@
 #pragma once
-// The pair-loop primitive every physics kernel uses: visits the particles within a cut-off of a
-// point by walking the 3x3 stencil of cells around it.
+// The pair-loop primitives every physics kernel uses.
 //
-// Each kernel passes its own cut-off (kernel support, pair-force range and wall range differ);
-// it must not exceed the grid's cell size (CellGrid::max_cutoff), which the solver ensures when
-// it makes the grid. The visitor is called as visit(j, rx, ry, r2) with r = x_i - x_j (with the
-// periodic image of j taken where the stencil wraps) and r2 = |r|^2 < cutoff^2. The particle
-// itself is visited too (r2 = 0): density sums want it, force kernels skip j == i.
+// Cells are numbered row by row and the cell list stores their particles in that order, so the
+// cells of one row that can hold neighbours of a point are one contiguous run of the list.
+// for_each_candidate_range() walks the rows within the cut-off and hands each run to the kernel
+// as [begin, end), trimmed to the columns the cut-off circle reaches in that row. A kernel then
+// walks the run with for_each_lane(): blocks of simd_lanes candidates, one per vector lane, each
+// lane summing into its own accumulator. The compiler vectorises the fixed-length block loop
+// (runs are ~20 candidates, too short for its own vectorised loops to start), and the summation
+// order is fixed by the code: lane l of every block, then the lanes in order.
+// Cells may be narrower than the cut-off (the solver uses half the SPH support), which cuts the
+// candidates per particle from 9 c^2 (3x3 cells of the cut-off c) to about 5 c^2.
 //
-// The visiting order (stencil rows bottom to top, cells left to right, ascending index within a
-// cell) depends only on the cell list, so sums over it are the same on every thread count.
+// Runs are positions in the list's cell order. Kernels that read particle k as list position k
+// need the state in cell order (CellList::reorder after build); the solver reorders at every
+// build. for_each_neighbour() goes through the list's index array and works on any order.
+//
+// The visiting order (rows bottom to top, columns left to right, list order inside) depends only
+// on the cell list, so sums over it are the same on every thread count.
 #include "neighbours/cell_list.hpp"
+
+// Vectorise the next loop, with these reductions (e.g. CAPSPH_SIMD(reduction(+ : sum))).
+// The lane order of a vectorised sum is fixed by the compiled code, not by the thread count.
+#define CAPSPH_PRAGMA(text) _Pragma(#text)
+#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
+#define CAPSPH_SIMD(...)
+#else
+#define CAPSPH_SIMD(...) CAPSPH_PRAGMA(omp simd __VA_ARGS__)
+#endif
 
 namespace capsph {
 
+// Candidates per block of for_each_lane: 8 doubles fill an AVX-512 register, two AVX2 ones.
+constexpr int simd_lanes = 8;
+
+// Calls visit.term(k, lane, valid) for the list positions [begin, end) in blocks of simd_lanes:
+// k = block + lane, valid = k < end. Positions past `end` are read (and must add nothing) so the
+// block has a fixed length; in the last block of an n-particle array they are clamped to n - 1.
+template <class LaneVisitor>
+KOKKOS_FORCEINLINE_FUNCTION void for_each_lane(const int begin, const int end, const int n,
+                                               LaneVisitor& visit) {
+  int block = begin;
+  for (; block < end && block + simd_lanes <= n; block += simd_lanes) {
+    CAPSPH_SIMD()
+    for (int lane = 0; lane < simd_lanes; ++lane)
+      visit.term(block + lane, lane, block + lane < end);
+  }
+  for (; block < end; block += simd_lanes)
+    for (int lane = 0; lane < simd_lanes; ++lane)
+      visit.term(block + lane < n ? block + lane : n - 1, lane, block + lane < end);
+}
+
+// Sum of the lane accumulators, in lane order.
+KOKKOS_FORCEINLINE_FUNCTION Real sum_lanes(const Real (&lanes)[simd_lanes]) {
+  Real sum = 0;
+  for (int lane = 0; lane < simd_lanes; ++lane) sum += lanes[lane];
+  return sum;
+}
+
+namespace detail {
+// Floor of a cell coordinate, clamped to [lo, hi] in floating point first (NaN gives lo) so the
+// conversion never overflows.
+KOKKOS_INLINE_FUNCTION int clamped_floor(Real t, int lo, int hi) {
+  if (!(t >= lo)) return lo;
+  if (t >= hi) return hi;
+  return static_cast<int>(math::floor(t));
+}
+}  // namespace detail
+
+// Calls visit(begin, end, shift_x, shift_y) for every run of list positions whose cells can hold
+// particles within `cutoff` (<= grid.cutoff) of (xi, yi). The shifts are to be added to x_j and
+// y_j to get the periodic image next to (xi, yi). Runs may hold particles beyond the cut-off:
+// the kernel tests r^2 itself.
+template <class MemorySpace, class RangeVisitor>
+KOKKOS_INLINE_FUNCTION void for_each_candidate_range(const CellListView<MemorySpace>& cells,
+                                                     const Real xi, const Real yi,
+                                                     const Real cutoff, RangeVisitor& visit) {
+  const CellGrid& g = cells.grid;
+  const Real reach = cutoff * (1 + CellGrid::search_margin);
+  // Unwrapped row range; in a periodic direction it may leave [0, ny) by less than one period.
+  const int row_lo = g.periodic_y ? -g.ny : 0, row_hi = g.periodic_y ? 2 * g.ny - 1 : g.ny - 1;
+  const int col_lo = g.periodic_x ? -g.nx : 0, col_hi = g.periodic_x ? 2 * g.nx - 1 : g.nx - 1;
+  const int r0 = detail::clamped_floor((yi - reach - g.y0) * g.inv_cell_y, row_lo, row_hi);
+  const int r1 = detail::clamped_floor((yi + reach - g.y0) * g.inv_cell_y, row_lo, row_hi);
+  for (int r = r0; r <= r1; ++r) {
+    // Nearest distance from yi to the row's span, and the half-width of the circle there.
+    const Real row_bottom = g.y0 + r * g.cell_y_size, row_top = row_bottom + g.cell_y_size;
+    const Real dy = yi < row_bottom ? row_bottom - yi : (yi > row_top ? yi - row_top : Real(0));
+    const Real half2 = reach * reach - dy * dy;
+    if (half2 < 0) continue;
+    const Real half = math::sqrt(half2);
+    int row = r;
+    Real shift_y = 0;
+    if (row < 0) {
+      row += g.ny;
+      shift_y = -g.length_y;
+    } else if (row >= g.ny) {
+      row -= g.ny;
+      shift_y = g.length_y;
+    }
+    const int c0 = detail::clamped_floor((xi - half - g.x0) * g.inv_cell_x, col_lo, col_hi);
+    const int c1 = detail::clamped_floor((xi + half - g.x0) * g.inv_cell_x, col_lo, col_hi);
+    const int first = row * g.nx;
+    // Split the column range where it wraps: at most one wrap, since it is shorter than nx.
+    if (c0 < 0) {
+      visit(cells.cell_begin(first + c0 + g.nx), cells.cell_begin(first + g.nx), -g.length_x,
+            shift_y);
+      visit(cells.cell_begin(first), cells.cell_begin(first + c1 + 1), Real(0), shift_y);
+    } else if (c1 >= g.nx) {
+      visit(cells.cell_begin(first + c0), cells.cell_begin(first + g.nx), Real(0), shift_y);
+      visit(cells.cell_begin(first), cells.cell_begin(first + c1 - g.nx + 1), g.length_x,
+            shift_y);
+    } else {
+      visit(cells.cell_begin(first + c0), cells.cell_begin(first + c1 + 1), Real(0), shift_y);
+    }
+  }
+}
+
+namespace detail {
+template <class MemorySpace, class PositionView, class Visitor>
+struct PairsOfRuns {
+  const CellListView<MemorySpace>& cells;
+  const PositionView &x, &y;
+  Real xi, yi, cutoff2;
+  Visitor& visit;
+  KOKKOS_INLINE_FUNCTION void operator()(const int begin, const int end, const Real shift_x,
+                                         const Real shift_y) const {
+    for (int k = begin; k < end; ++k) {
+      const int j = cells.cell_particles(k);
+      const Real rx = xi - (x(j) + shift_x);
+      const Real ry = yi - (y(j) + shift_y);
+      const Real r2 = rx * rx + ry * ry;
+      if (r2 < cutoff2) visit(j, rx, ry, r2);
+    }
+  }
+};
+}  // namespace detail
+
+// Calls visit(j, rx, ry, r2) for every particle j with r2 = |r|^2 < cutoff2, r = (xi, yi) - x_j
+// (the periodic image of j next to the point). The particle at the point itself is visited too
+// (r2 = 0): density sums want it, force kernels skip j == i. Works on any particle order.
 template <class MemorySpace, class PositionView, class Visitor>
 KOKKOS_INLINE_FUNCTION void for_each_neighbour(const CellListView<MemorySpace>& cells,
                                                const PositionView& x, const PositionView& y,
                                                const Real xi, const Real yi, const Real cutoff2,
                                                Visitor& visit) {
-  const CellGrid& g = cells.grid;
-  const int cx = g.cell_column(xi);
-  const int cy = g.cell_row(yi);
-  for (int dy = -1; dy <= 1; ++dy) {
-    int row = cy + dy;
-    Real shift_y = 0;  // added to y_j to get the image next to particle i
-    if (row < 0) {
-      if (!g.periodic_y) continue;
-      row += g.ny;
-      shift_y = -g.length_y;
-    } else if (row >= g.ny) {
-      if (!g.periodic_y) continue;
-      row -= g.ny;
-      shift_y = g.length_y;
-    }
-    for (int dx = -1; dx <= 1; ++dx) {
-      int col = cx + dx;
-      Real shift_x = 0;
-      if (col < 0) {
-        if (!g.periodic_x) continue;
-        col += g.nx;
-        shift_x = -g.length_x;
-      } else if (col >= g.nx) {
-        if (!g.periodic_x) continue;
-        col -= g.nx;
-        shift_x = g.length_x;
-      }
-      const int cell = row * g.nx + col;
-      const int end = cells.cell_begin(cell + 1);
-      for (int k = cells.cell_begin(cell); k < end; ++k) {
-        const int j = cells.cell_particles(k);
-        const Real rx = xi - (x(j) + shift_x);
-        const Real ry = yi - (y(j) + shift_y);
-        const Real r2 = rx * rx + ry * ry;
-        if (r2 < cutoff2) visit(j, rx, ry, r2);
-      }
-    }
-  }
+  const detail::PairsOfRuns<MemorySpace, PositionView, Visitor> runs{cells, x,       y, xi,
+                                                                     yi,    cutoff2, visit};
+  for_each_candidate_range(cells, xi, yi, math::sqrt(cutoff2), runs);
 }
 
 }  // namespace capsph

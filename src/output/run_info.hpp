@@ -25,6 +25,7 @@ struct RunInfo {
   std::string code_version = version_string();
   std::string git_description = capsph::git_description();
   std::string kokkos_version = compat::kokkos_version_string();
+  std::string build = build_description();  // compiler and flags (last bits depend on them)
   std::string backend;      // "serial" or "openmp"
   int threads = 1;
   std::string start_time = iso8601_utc_now();
@@ -42,6 +43,7 @@ void visit_run_info(const RunInfo& info, F&& f) {
   f("code_version", info.code_version);
   f("git_description", info.git_description);
   f("kokkos_version", info.kokkos_version);
+  f("build", info.build);
   f("backend", info.backend);
   f("threads", info.threads);
   f("start_time", info.start_time);

@@ -128,7 +128,6 @@ struct Scene {
   Real spacing = 0;             // lattice spacing L0 (m)
   Real h_over_spacing = 1.3;    // h / L0
   SmoothingKernelKind kernel = SmoothingKernelKind::gaussian;
-  int reorder_every = 10;       // steps between permutations into cell order
 
   // Time
   Real end_time = 0;            // s

@@ -73,8 +73,10 @@ void read_discretisation(const Table& top, Scene& scene) {
   scene.h_over_spacing = t.real("h_over_spacing", Range::closed(0.5, 4), "", 1.3);
   scene.kernel = parse_smoothing_kernel(
       t.choice("kernel", {"gaussian", "cubic_spline", "wendland_c2"}, "gaussian"));
-  scene.reorder_every =
-      static_cast<int>(t.integer("reorder_every", 1, 1000000000, "a positive integer (steps)", 10));
+  if (t.has("reorder_every"))
+    t.fail("reorder_every", "this key was removed: particles are now put into cell order at every "
+                            "step, which the vectorised pair loops need (docs/performance.md); "
+                            "delete it");
 }
 
 // The domain must hold a valid neighbour grid for the kernel's support (three cells along a

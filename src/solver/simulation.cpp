@@ -15,6 +15,26 @@ namespace capsph {
 
 namespace {
 
+// Largest compression max(rho / rho0) - 1 of a fluid particle (rho0: the EOS reference).
+template <class MemorySpace>
+struct MaxCompression {
+  Kokkos::View<const Real*, MemorySpace> rho;
+  Kokkos::View<const int*, MemorySpace> kind, material;
+  MaterialTable<MemorySpace> materials;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, Real& m) const {
+    if (kind(i) != static_cast<int>(ParticleKind::fluid)) return;
+    const Real c = rho(i) * materials(material(i)).inv_rho0 - 1;
+    if (c > m) m = c;
+  }
+};
+
+// Weak compressibility keeps |drho/rho| ~ (V/c)^2: 1 % at c = 10 V_max, the usual choice.
+// Capillary scenes sit near 3 % (the cohesion compresses the drop) and pass 5 % for a few steps
+// while a lattice relaxes (the quick tube: 5.003 % at step 14), so the warning starts at 10 %,
+// the compression of c = 3.2 V_max.
+constexpr Real compression_warning = 0.10;
+constexpr const char* compression_warning_prefix = "fluid compressed by ";
+
 template <class MemorySpace>
 struct MaxAcceleration {
   Kokkos::View<const Real*, MemorySpace> ax, ay;
@@ -113,6 +133,8 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   dt_ = point.dt;
   warned_fixed_dt_ = point.warned_fixed_dt;
   warnings_ = point.warnings;
+  for (const std::string& w : warnings_)
+    if (w.find(compression_warning_prefix) != std::string::npos) warned_compression_ = true;
   // max |a| and the limits of the stored accelerations (messages only; dt is restored as is).
   measure_max_acceleration();
   limit_inputs_.max_acceleration = max_acceleration_;
@@ -165,7 +187,11 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
     limit_inputs_.surface_tension = estimated_surface_tension(scene);
   limit_inputs_.min_density = min_density;
 
-  grid_ = make_cell_grid(scene.domain, params_.max_cutoff(), scene.periodic_x, scene.periodic_y);
+  // Cells of half the SPH support: the SPH loops then scan about 5 support^2 of candidates per
+  // particle instead of 9 (docs/performance.md); the longer-ranged capillary loops walk more.
+  const Real support = smoothing_support_factor(params_.kernel) * params_.h;
+  grid_ = make_cell_grid(scene.domain, params_.max_cutoff(), scene.periodic_x, scene.periodic_y,
+                         support / cells_per_support);
   force_evaluation_ = select_force_evaluation<ExecSpace>(params_);
   capillary_evaluation_ = select_capillary_evaluation<ExecSpace>(params_);
 }
@@ -204,6 +230,27 @@ void Simulation<ExecSpace>::evaluate_forces() {
   if (capillary_evaluation_) capillary_evaluation_(params_, ctx, state_);
   measure_max_acceleration();
   if (!std::isfinite(max_acceleration_)) diagnose_nonfinite();
+  if (!warned_compression_) check_compression();
+}
+
+template <class ExecSpace>
+void Simulation<ExecSpace>::check_compression() {
+  Real compression = 0;
+  Kokkos::parallel_reduce("capsph::max_compression",
+                          Kokkos::RangePolicy<ExecSpace>(0, state_.size()),
+                          MaxCompression<memory_space>{state_.rho, state_.kind, state_.material,
+                                                       materials_},
+                          Kokkos::Max<Real>(compression));
+  if (!(compression > compression_warning)) return;
+  std::ostringstream msg;
+  msg << "step " << steps_ << ", t = " << time_ << " s: " << compression_warning_prefix
+      << 100 * compression << " % (max rho/rho0 - 1), above the " << 100 * compression_warning
+      << " % weak compressibility allows (it expects (V/c)^2, 1 % at c = 10 V_max): the sound "
+      << "speed (largest c = " << limit_inputs_.max_sound_speed << " m/s) is too low for the "
+      << "flow, or surface tension or walls compress the fluid more than c can resist; raise c "
+      << "(the time step falls as 1/c)";
+  warnings_.push_back(msg.str());
+  warned_compression_ = true;
 }
 
 template <class ExecSpace>
@@ -250,7 +297,7 @@ void Simulation<ExecSpace>::step() {
   ++steps_;
 
   build_neighbours();
-  if (scene_.reorder_every > 0 && steps_ % scene_.reorder_every == 0) cells_.reorder(state_);
+  cells_.reorder(state_);  // every step: the pair loops read the state in cell order
   evaluate_forces();
   Kokkos::parallel_for("capsph::kick", KickPolicy(0, state_.size()), integrator());
   update_time_step();

@@ -110,6 +110,7 @@ class Simulation {
   void build_neighbours();
   void evaluate_forces();
   void measure_max_acceleration();  // sets max_acceleration_ (+inf if any is not finite)
+  void check_compression();         // one warning when the fluid compresses beyond WCSPH's bound
   void update_time_step();
   [[noreturn]] void diagnose_nonfinite() const;
 
@@ -133,6 +134,7 @@ class Simulation {
   TimeStepInputs limit_inputs_;
   std::vector<std::string> warnings_;
   bool warned_fixed_dt_ = false;
+  bool warned_compression_ = false;  // restored from warnings_ on a restart
 };
 
 }  // namespace capsph

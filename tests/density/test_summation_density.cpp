@@ -48,17 +48,23 @@ ParticleState<MemorySpace> make_state(const Particles& p) {
   return state;
 }
 
-// rho of every particle, by the cell list on ExecSpace, in the original particle order.
+// rho of every particle, by the cell list on ExecSpace with cells of support / cells_per_support,
+// in the original particle order.
 template <class ExecSpace, class Kernel>
-std::vector<double> cell_list_density(const Kernel& w, const Particles& p, const Geometry& geo) {
+std::vector<double> cell_list_density(const Kernel& w, const Particles& p, const Geometry& geo,
+                                      int cells_per_support = 1) {
   auto state = make_state<typename ExecSpace::memory_space>(p);
-  const CellGrid grid = make_cell_grid(geo.box, w.support(), geo.periodic_x, geo.periodic_y);
+  const CellGrid grid = make_cell_grid(geo.box, w.support(), geo.periodic_x, geo.periodic_y,
+                                       w.support() / cells_per_support);
   CellList<ExecSpace> list;
   const CellListReport report = list.build(grid, state);
   EXPECT_EQ(report.outside_count, 0);
+  list.reorder(state);  // the density kernel reads the state in cell order
   compute_summation_density<ExecSpace>(w, list.view(), state);
   const auto host = create_host_copy(state);  // fences
-  return std::vector<double>(host.rho.data(), host.rho.data() + host.size());
+  std::vector<double> rho(host.size());
+  for (std::size_t k = 0; k < host.size(); ++k) rho[host.id(k)] = host.rho(k);
+  return rho;
 }
 
 // The O(N^2) sum, with minimum images in periodic directions.
@@ -103,17 +109,20 @@ void check_brute_force(const Kernel& w, double spacing) {
     const Geometry geo{Box{-0.2, 0.1, 0.8, 0.7}, periodic, periodic};
     SCOPED_TRACE(std::string(Kernel::name) + (periodic ? " periodic" : " bounded"));
     const Particles p = jittered_lattice(geo.box, spacing, rng);
-    const auto rho = cell_list_density<ExecSpace>(w, p, geo);
     const auto reference = brute_force_density(w, p, geo);
-    int failures = 0;
-    double worst = 0;
-    for (int i = 0; i < p.size(); ++i) {
-      const double error = std::fabs(rho[i] - reference[i]) / reference[i];
-      worst = std::max(worst, error);
-      if (error > relative_tolerance && ++failures <= 10)
-        ADD_FAILURE() << "particle " << i << ": " << rho[i] << " vs " << reference[i];
+    for (const int cells_per_support : {1, 2, 3}) {  // cells of the support, half, a third
+      SCOPED_TRACE(std::to_string(cells_per_support) + " cells per support");
+      const auto rho = cell_list_density<ExecSpace>(w, p, geo, cells_per_support);
+      int failures = 0;
+      double worst = 0;
+      for (int i = 0; i < p.size(); ++i) {
+        const double error = std::fabs(rho[i] - reference[i]) / reference[i];
+        worst = std::max(worst, error);
+        if (error > relative_tolerance && ++failures <= 10)
+          ADD_FAILURE() << "particle " << i << ": " << rho[i] << " vs " << reference[i];
+      }
+      EXPECT_EQ(failures, 0) << "worst relative difference " << worst;
     }
-    EXPECT_EQ(failures, 0) << "worst relative difference " << worst;
   }
 }
 

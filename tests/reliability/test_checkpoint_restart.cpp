@@ -39,11 +39,10 @@ Finished finish(Simulation<ExecSpace>& sim, long until_step) {
 }
 
 // n steps without interruption against k steps, a checkpoint file, and n - k steps from it.
-// k = 37 and 43 fall between two reorders (every 10 steps), k = 40 right after one. The
-// uninterrupted run is checked against Serial too (the restarted halves then equal Serial).
+// k = 37, 40 and 43: any step (the particles are reordered at every step). The uninterrupted
+// run is checked against Serial too (the restarted halves then equal Serial).
 TYPED_TEST(CheckpointRestartTest, RestartedRunIsBitwiseTheUninterruptedOne) {
   const Scene scene = small_dam_break();
-  ASSERT_EQ(scene.reorder_every, 10);
   const long n = 80;
   const std::vector<long> ks{37, 40, 43};
   TempDir dir;

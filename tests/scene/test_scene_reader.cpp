@@ -39,7 +39,7 @@ periodic_y = false
 spacing = 0.01
 h_over_spacing = 1.5
 kernel = "wendland_c2"
-reorder_every = 25
+# (reorder_every, removed in session 3, was here; the line numbers below count this line)
 
 [time]
 end = 0.75
@@ -157,7 +157,6 @@ TEST(SceneReader, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(s.h_over_spacing, 1.5);
   EXPECT_DOUBLE_EQ(s.smoothing_length(), 0.015);
   EXPECT_EQ(s.kernel, SmoothingKernelKind::wendland_c2);
-  EXPECT_EQ(s.reorder_every, 25);
   EXPECT_DOUBLE_EQ(s.end_time, 0.75);
   EXPECT_DOUBLE_EQ(s.dt, 1e-4);
   EXPECT_DOUBLE_EQ(s.dt_safety, 0.5);
@@ -238,7 +237,6 @@ TEST(SceneReader, AppliesDefaults) {
   EXPECT_FALSE(s.periodic_y);
   EXPECT_DOUBLE_EQ(s.h_over_spacing, 1.3);
   EXPECT_EQ(s.kernel, SmoothingKernelKind::gaussian);
-  EXPECT_EQ(s.reorder_every, 10);
   EXPECT_DOUBLE_EQ(s.dt, 0);
   EXPECT_DOUBLE_EQ(s.dt_safety, 1);
   EXPECT_EQ(s.max_steps, -1);
@@ -409,7 +407,6 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.spacing, b.spacing);
   EXPECT_EQ(a.h_over_spacing, b.h_over_spacing);
   EXPECT_EQ(a.kernel, b.kernel);
-  EXPECT_EQ(a.reorder_every, b.reorder_every);
   EXPECT_EQ(a.end_time, b.end_time);
   EXPECT_EQ(a.dt, b.dt);
   EXPECT_EQ(a.dt_safety, b.dt_safety);
@@ -484,7 +481,7 @@ TEST(SceneReader, DescriptionReadsBackToTheSameScene) {
   const Scene minimal = parse_scene(minimal_scene, "minimal.toml");
   const std::string described = describe_scene(minimal);
   // Defaults are spelled out.
-  for (const char* line : {"h_over_spacing = 1.3", "kernel = \"gaussian\"", "reorder_every = 10",
+  for (const char* line : {"h_over_spacing = 1.3", "kernel = \"gaussian\"",
                            "safety = 1.0", "max_steps = -1", "eos_exponent = 7.0",
                            "density_summation = \"all\"", "velocity = [0.0, 0.0]"})
     EXPECT_NE(described.find(line), std::string::npos) << line << "\n" << described;

@@ -28,10 +28,10 @@ TYPED_TEST(NoAllocationTest, StepsAllocateNothing) {
                            {"discretisation.spacing=0.05", "domain.min=[-0.2, -0.2]",
                             "domain.max=[4.2, 5.0]"});
   Simulation<TypeParam> sim(scene, build_particles(scene));
-  for (int k = 0; k < 2 * scene.reorder_every; ++k) sim.step();  // warm up: buffers sized
+  for (int k = 0; k < 20; ++k) sim.step();  // warm up: buffers sized
   allocations = 0;
   Kokkos::Tools::Experimental::set_allocate_data_callback(count_allocation);
-  for (int k = 0; k < 5 * scene.reorder_every; ++k) sim.step();  // several reorders included
+  for (int k = 0; k < 50; ++k) sim.step();  // a build and a reorder every step
   Kokkos::Tools::Experimental::set_allocate_data_callback(nullptr);
   EXPECT_EQ(allocations.load(), 0);
   // The counter itself works: an allocation is seen.

@@ -1,0 +1,122 @@
+// Force passes, one physics term at a time, on a state in cell order with its cell list built:
+//
+// - the fluid-force loop (kernels/forces/fluid_forces.hpp) with the pressure gradient alone, with
+//   Monaghan artificial viscosity (alpha = 0.02, the dam break's) and with artificial plus Morris
+//   laminar viscosity, on the all-fluid lattice (cells one kernel support, 3.9 L0, wide); density
+//   and EOS come from one untimed select_force_evaluation call;
+// - the capillary terms (kernels/forces/capillary_forces.hpp) through select_capillary_evaluation:
+//   the spline pair force, the Monaghan-Kajtar wall and the interfacial viscous force alone, and
+//   the three in one loop as a tube scene runs them, with cases/tube_quick.toml's parameters in
+//   units of L0 (pair range 6 L0, wall range 2h = 2.6 L0, interfacial cut-off 2 L0), on a lattice
+//   whose bottom 6 rows (one pair-force range) are solid, with the grid the solver would make
+//   for the enabled terms (ForceParameters::max_cutoff: 6 L0 with the pair force, else 3.9 L0).
+#include "kernel_launch.hpp"
+#include "lattice_setup.hpp"
+#include "solver/force_evaluation.hpp"
+
+namespace {
+
+using namespace capsph;
+using namespace capsph::bench;
+
+// Materials 0 (liquid) and 1 (wall): water-like, c = 63 m/s, mu = 1e-3 Pa s for the Morris term.
+Kokkos::View<MaterialParams*, Space> make_materials() {
+  const MaterialParams water = make_material_params(rest_density, 63, 7, 0, 1e-3);
+  return device_view("capsph::bench::materials", std::vector<MaterialParams>{water, water});
+}
+
+// tube_quick's strengths (N/m): liquid-liquid 3.72e-2, liquid-wall 2.75e-2, wall-wall 0.
+Kokkos::View<Real*, Space> make_pair_strength() {
+  return device_view("capsph::bench::pair_strength",
+                     std::vector<Real>{3.72e-2, 2.75e-2, 2.75e-2, 0});
+}
+
+ForceParameters fluid_parameters(const bool artificial, const bool laminar) {
+  ForceParameters prm;
+  prm.kernel = SmoothingKernelKind::gaussian;
+  prm.h = Real(1.3) * lattice_spacing;
+  prm.alpha = artificial ? Real(0.02) : 0;
+  prm.laminar = laminar;
+  prm.gravity_y = Real(-9.81);
+  return prm;
+}
+
+template <class Viscosity>
+void run_fluid_forces(benchmark::State& st, const ForceParameters& prm) {
+  Lattice lat = make_lattice(static_cast<int>(st.range(0)));
+  const auto materials = make_materials();
+  const ForceContext<Space> ctx{lat.cells.view(), materials, make_pair_strength()};
+  select_force_evaluation<Exec>(prm)(prm, ctx, lat.state);  // rho and p for the timed pass
+  run_timed(st, [&] { fluid_forces_pass<Viscosity>(prm, ctx.cells, materials, lat.state); });
+  set_counters(st, lat.state.size(),
+               count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::force_pass),
+               lat.cells);
+}
+
+void fluid_forces_pressure(benchmark::State& st) {
+  run_fluid_forces<NoViscosity>(st, fluid_parameters(false, false));
+}
+void fluid_forces_artificial(benchmark::State& st) {
+  run_fluid_forces<ArtificialViscosity>(st, fluid_parameters(true, false));
+}
+void fluid_forces_artificial_laminar(benchmark::State& st) {
+  run_fluid_forces<ArtificialAndLaminarViscosity<Space>>(st, fluid_parameters(true, true));
+}
+
+struct CapillaryTerms {
+  bool pair, wall, interfacial;
+};
+
+ForceParameters capillary_parameters(const CapillaryTerms terms) {
+  ForceParameters prm = fluid_parameters(false, false);  // h and the kernel: max_cutoff()
+  prm.num_materials = 2;
+  if (terms.pair) {
+    prm.pair_shape = PairForceShape::spline;
+    prm.pair_range = 6 * lattice_spacing;
+  }
+  prm.repulsive_wall = terms.wall;
+  prm.wall_k_over_beta = 3;  // K = 3 m^2/s^2, beta = 1
+  prm.wall_h = prm.h;
+  prm.interfacial = terms.interfacial;
+  prm.interfacial_eta = Real(0.002);
+  prm.interfacial_cutoff = 2 * lattice_spacing;
+  return prm;
+}
+
+// The capillary loop's cut-off: the largest of the enabled terms' (CapillaryForces::cutoff).
+Real capillary_cutoff(const ForceParameters& prm) {
+  Real c = 0;
+  if (prm.pair_shape != PairForceShape::none) c = std::fmax(c, prm.pair_range);
+  if (prm.repulsive_wall) c = std::fmax(c, 2 * prm.wall_h);
+  if (prm.interfacial) c = std::fmax(c, prm.interfacial_cutoff);
+  return c;
+}
+
+void run_capillary(benchmark::State& st, const CapillaryTerms terms) {
+  const ForceParameters prm = capillary_parameters(terms);
+  LatticeOptions options;
+  options.solid_rows = wall_rows;
+  options.max_cutoff = prm.max_cutoff();
+  Lattice lat = make_lattice(static_cast<int>(st.range(0)), options);
+  const ForceContext<Space> ctx{lat.cells.view(), make_materials(), make_pair_strength()};
+  const auto capillary = select_capillary_evaluation<Exec>(prm);
+  run_timed(st, [&] { capillary(prm, ctx, lat.state); });
+  set_counters(st, lat.state.size(),
+               count_pairs(lat.cells, lat.state, capillary_cutoff(prm), PairPass::force_pass),
+               lat.cells);
+}
+
+void pair_force_spline(benchmark::State& st) { run_capillary(st, {true, false, false}); }
+void repulsive_wall(benchmark::State& st) { run_capillary(st, {false, true, false}); }
+void interfacial_viscosity(benchmark::State& st) { run_capillary(st, {false, false, true}); }
+void capillary_all(benchmark::State& st) { run_capillary(st, {true, true, true}); }
+
+}  // namespace
+
+BENCHMARK(fluid_forces_pressure)->Apply(lattice_sizes);
+BENCHMARK(fluid_forces_artificial)->Apply(lattice_sizes);
+BENCHMARK(fluid_forces_artificial_laminar)->Apply(lattice_sizes);
+BENCHMARK(pair_force_spline)->Apply(lattice_sizes);
+BENCHMARK(repulsive_wall)->Apply(lattice_sizes);
+BENCHMARK(interfacial_viscosity)->Apply(lattice_sizes);
+BENCHMARK(capillary_all)->Apply(lattice_sizes);

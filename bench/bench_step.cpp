@@ -1,0 +1,61 @@
+// One full Simulation::step (kick, drift, cell-list build, the periodic reorder, density, EOS,
+// fluid forces, max |a|, kick, time-step limits) on cases/dam_break.toml sized to N: the
+// case file itself (water column 1 m x 2 m in a 4 m tank with 3 wall layers, Gaussian h = 1.3 L0,
+// Tait c = 63 m/s, artificial viscosity alpha = 0.02, gravity) with the spacing L0 = 1/w m chosen
+// so that its 2 w^2 fluid and 30 w + 18 wall particles make about N. The run is started once per
+// size; the timed steps follow each other from t = 0, so the reorder's cost is spread over them as
+// in a run.
+#include "lattice_setup.hpp"
+#include "scene/particle_builder.hpp"
+#include "scene/scene_reader.hpp"
+#include "solver/simulation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace capsph;
+using namespace capsph::bench;
+
+std::string number(const double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+Scene dam_break_scene(const int count) {
+  // 2 w^2 + 30 w + 18 = N: the column (w x 2w), the tank's bottom (3 (4w + 6)) and its sides
+  // (2 x 3 x 3w).
+  const double w = std::round((-30 + std::sqrt(900 + 8.0 * (count - 18))) / 4);
+  const double spacing = 1 / w, margin = 3 * spacing;  // the case's domain: 3 L0 around the tank
+  return read_scene(std::string(CAPSPH_CASES_DIR) + "/dam_break.toml",
+                    {"discretisation.spacing=" + number(spacing),
+                     "domain.min=[" + number(-margin) + ", " + number(-margin) + "]",
+                     "domain.max[0]=" + number(4 + margin)});
+}
+
+void dam_break_step(benchmark::State& st) {
+  const Scene scene = dam_break_scene(static_cast<int>(st.range(0)));
+  Simulation<Exec> sim(scene, build_particles(scene));
+  run_timed(st, [&] { sim.step(); });
+
+  // Pair evaluations of a step: one density pass (every i, i = j included) and one force pass
+  // (fluid i), counted on a copy of the final state with a cell list of the solver's grid,
+  // reordered once so that it holds the reorder scratch the solver's list holds (bytes/particle).
+  const Real support = smoothing_support_factor(scene.kernel) * scene.smoothing_length();
+  ParticleState<Space> state;
+  deep_copy_state(state, sim.state());
+  CellList<Exec> cells;
+  cells.build(make_cell_grid(scene.domain, support, scene.periodic_x, scene.periodic_y), state);
+  cells.reorder(state);
+  const long long pairs = count_pairs(cells, state, support, PairPass::density_pass) +
+                          count_pairs(cells, state, support, PairPass::force_pass);
+  set_counters(st, state.size(), pairs, cells, "particle-steps/s");
+}
+
+}  // namespace
+
+BENCHMARK(dam_break_step)->Apply(lattice_sizes);

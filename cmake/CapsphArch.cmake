@@ -1,0 +1,29 @@
+# CAPSPH_NATIVE_ARCH (default ON): compile for the building machine's instruction set
+# (-march=native), so the vectorised pair loops use its widest vectors (AVX2 or AVX-512 on the
+# x86 machines we measure: docs/performance.md). Results stay bitwise identical across thread
+# counts and backends; they can differ in the last bits between machines with different
+# instruction sets (fused multiply-add), which is why run.toml records the flags.
+include(CheckCXXCompilerFlag)
+option(CAPSPH_NATIVE_ARCH "Compile for the building machine's instruction set (-march=native)" ON)
+set(CAPSPH_ARCH_FLAGS "")
+if(CAPSPH_NATIVE_ARCH)
+  check_cxx_compiler_flag(-march=native CAPSPH_HAVE_MARCH_NATIVE)
+  if(CAPSPH_HAVE_MARCH_NATIVE)
+    set(CAPSPH_ARCH_FLAGS "-march=native")
+    add_compile_options(-march=native)
+  endif()
+endif()
+# errno is never read after a math call; without this flag GCC guards every sqrt with a branch
+# (to set errno for a negative argument), which stops the capillary pair loop's vectorisation.
+# Results do not change.
+check_cxx_compiler_flag(-fno-math-errno CAPSPH_HAVE_NO_MATH_ERRNO)
+if(CAPSPH_HAVE_NO_MATH_ERRNO)
+  add_compile_options(-fno-math-errno)
+  string(APPEND CAPSPH_ARCH_FLAGS " -fno-math-errno")
+endif()
+# The pair loops' `omp simd` pragmas need OpenMP's SIMD part even when Kokkos has no OpenMP.
+check_cxx_compiler_flag(-fopenmp-simd CAPSPH_HAVE_OPENMP_SIMD)
+if(CAPSPH_HAVE_OPENMP_SIMD)
+  add_compile_options(-fopenmp-simd)
+  string(APPEND CAPSPH_ARCH_FLAGS " -fopenmp-simd")
+endif()
