@@ -150,7 +150,7 @@ lane_others() {
     --set "domain.max=[0.83, 0.8]" --set time.end=0.25 \
     --set material.water.sound_speed=8.4 --set material.wall.sound_speed=8.4
   verdict 06.2 c_3vmax_tall "0.2 x 0.4 m column in a 0.8 m tank, c = 8.4 m/s = 3 sqrt(2 g H)" \
-    "runs (exit 0) with compression within 2x of (V_max/c)^2 (~11 %), or stops as above; a warning (Mach 0.3, fluid inside the walls) would be right, none exists" "0|3" \
+    "runs (exit 0) with compression within 2x of (V_max/c)^2 (~11 %), or stops as above; above 10 % compression the one-time compression warning" "0|3" \
     column "$out/c_3vmax_tall" 8.4 0.4 "{rc}" "$out/c_3vmax_tall.stdout" lax
 
   # Surface tension x 10 (cases/laplace_drop.toml, a drop of 12 L0, relaxation 0.2 ms).
@@ -158,7 +158,7 @@ lane_others() {
                    --set time.end=2.5e-4 --set time.relax_time=2e-4 --set output.snapshot_interval=2.5e-5)
   run_case sigma_x10 "$threads" "$cases/laplace_drop.toml" "${sigma_set[@]}"
   verdict 07 sigma_x10 "laplace_drop, s_ll x 10 (sigma 0.073 -> 0.73 N/m), c = 10 m/s kept" \
-    "exit 0; dt drops to the capillary limit; core compressed as the Tait/virial balance predicts (~24 %: c too low for this sigma; no warning exists)" 0 \
+    "exit 0; dt drops to the capillary limit; core compressed as the Tait/virial balance predicts (~24 %: c too low for this sigma) and the compression warning" 0 \
     sigma "$out/sigma_x10" 10 3e-4 2e-4
   run_case sigma_x10_c "$threads" "$cases/laplace_drop.toml" "${sigma_set[@]}" \
     --set material.liquid.sound_speed=31.6227766
