@@ -10,7 +10,8 @@ endif()
 
 option(CAPSPH_ENABLE_TESTS "Build the GoogleTest suite and register it with ctest" ON)
 option(CAPSPH_ENABLE_BENCHMARKS "Build the Google Benchmark programs (with ctest smoke runs)" ON)
-option(CAPSPH_ENABLE_FUZZING "Build the libFuzzer targets (clang; instruments everything with ASan and UBSan)" OFF)
+option(CAPSPH_ENABLE_FUZZING "Build the libFuzzer targets (clang; turns CAPSPH_SANITIZE on)" OFF)
+option(CAPSPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (cmake/CapsphSanitize.cmake)" OFF)
 option(CAPSPH_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 # Kokkos: an installed one (Kokkos_ROOT or the system), 3.4 or 4.x; scripts/setup builds one
@@ -28,11 +29,12 @@ find_package(CLI11 REQUIRED)
 include(cmake/CapsphWarnings.cmake)
 include(cmake/CapsphArch.cmake)
 include(cmake/CapsphVersion.cmake)
-
-if(CAPSPH_ENABLE_FUZZING)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+if(CAPSPH_ENABLE_FUZZING AND NOT CAPSPH_SANITIZE)
+  message(STATUS "capsph: CAPSPH_ENABLE_FUZZING turns CAPSPH_SANITIZE on")
+  set(CAPSPH_SANITIZE ON CACHE BOOL "" FORCE)
 endif()
+include(cmake/CapsphSanitize.cmake)
+
 add_subdirectory(src)
 if(CAPSPH_ENABLE_FUZZING)
   add_subdirectory(tests/fuzz)
