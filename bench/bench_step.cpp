@@ -4,7 +4,8 @@
 // Tait c = 63 m/s, artificial viscosity alpha = 0.02, gravity) with the spacing L0 = 1/w m chosen
 // so that its 2 w^2 fluid and 30 w + 18 wall particles make about N. The run is started once per
 // size; the timed steps follow each other from t = 0, so the reorder's cost is spread over them as
-// in a run.
+// in a run. dam_break_step/mixed and /float: the same in mixed and float precision
+// (discretisation.precision, core/precision.hpp).
 #include "lattice_setup.hpp"
 #include "scene/particle_builder.hpp"
 #include "scene/scene_reader.hpp"
@@ -26,7 +27,7 @@ std::string number(const double value) {
   return text;
 }
 
-Scene dam_break_scene(const int count) {
+Scene dam_break_scene(const int count, const std::string& precision) {
   // 2 w^2 + 30 w + 18 = N: the column (w x 2w), the tank's bottom (3 (4w + 6)) and its sides
   // (2 x 3 x 3w).
   const double w = std::round((-30 + std::sqrt(900 + 8.0 * (count - 18))) / 4);
@@ -34,11 +35,12 @@ Scene dam_break_scene(const int count) {
   return read_scene(std::string(CAPSPH_CASES_DIR) + "/dam_break.toml",
                     {"discretisation.spacing=" + number(spacing),
                      "domain.min=[" + number(-margin) + ", " + number(-margin) + "]",
-                     "domain.max[0]=" + number(4 + margin)});
+                     "domain.max[0]=" + number(4 + margin),
+                     "discretisation.precision=\"" + precision + "\""});
 }
 
-void dam_break_step(benchmark::State& st) {
-  const Scene scene = dam_break_scene(static_cast<int>(st.range(0)));
+void dam_break_step_in(benchmark::State& st, const std::string& precision) {
+  const Scene scene = dam_break_scene(static_cast<int>(st.range(0)), precision);
   Simulation<Exec> sim(scene, build_particles(scene));
   run_timed(st, [&] { sim.step(); });
 
@@ -56,6 +58,10 @@ void dam_break_step(benchmark::State& st) {
   set_counters(st, state.size(), pairs, cells, "particle-steps/s");
 }
 
+void dam_break_step(benchmark::State& st) { dam_break_step_in(st, "double"); }
+
 }  // namespace
 
 BENCHMARK(dam_break_step)->Apply(lattice_sizes);
+BENCHMARK_CAPTURE(dam_break_step_in, mixed, std::string("mixed"))->Apply(lattice_sizes);
+BENCHMARK_CAPTURE(dam_break_step_in, float, std::string("float"))->Apply(lattice_sizes);

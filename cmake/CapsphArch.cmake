@@ -21,6 +21,15 @@ if(CAPSPH_HAVE_NO_MATH_ERRNO)
   add_compile_options(-fno-math-errno)
   string(APPEND CAPSPH_ARCH_FLAGS " -fno-math-errno")
 endif()
+# Floating-point exceptions are never trapped or tested; without this flag GCC 12 treats the
+# double-to-float conversions of the float pair loops (mixed and float precision) as possibly
+# trapping and does not vectorise them. No rounding changes: double results stay bit for bit
+# what they were without it (checked on the dam break and the tube).
+check_cxx_compiler_flag(-fno-trapping-math CAPSPH_HAVE_NO_TRAPPING_MATH)
+if(CAPSPH_HAVE_NO_TRAPPING_MATH)
+  add_compile_options(-fno-trapping-math)
+  string(APPEND CAPSPH_ARCH_FLAGS " -fno-trapping-math")
+endif()
 # The pair loops' `omp simd` pragmas need OpenMP's SIMD part even when Kokkos has no OpenMP.
 check_cxx_compiler_flag(-fopenmp-simd CAPSPH_HAVE_OPENMP_SIMD)
 if(CAPSPH_HAVE_OPENMP_SIMD)

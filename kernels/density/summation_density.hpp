@@ -15,7 +15,9 @@ struct AllParticlesContribute {
   }
 };
 
-template <class Kernel, class MemorySpace, class Contributes = AllParticlesContribute>
+// S: the arithmetic of the pair sums (double, or float in mixed and float precision).
+template <class Kernel, class MemorySpace, class Contributes = AllParticlesContribute,
+          class S = Real>
 struct SummationDensity {
   using RealView = Kokkos::View<Real*, MemorySpace>;
   using IntView = Kokkos::View<int*, MemorySpace>;
@@ -28,32 +30,23 @@ struct SummationDensity {
 
   // Sums the candidate runs, one accumulator per vector lane (pair_loop.hpp); the state is in
   // the list's cell order.
-  struct Sum {
+  struct Sum : LaneWalk<Sum> {
     const SummationDensity& f;
-    Real xi, yi, cutoff2;
-    int n;
-    Real shift_x = 0, shift_y = 0;
-    Real lane_sum[simd_lanes] = {};
+    Real xi, yi;
+    S cutoff2;
+    S lane_sum[simd_lanes] = {};
 
-    KOKKOS_FORCEINLINE_FUNCTION void operator()(const int begin, const int end, const Real sx,
-                                                const Real sy) {
-      shift_x = sx;
-      shift_y = sy;
-      for_each_lane(begin, end, n, *this);
-    }
     KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
-      const Real rx = xi - (f.x(j) + shift_x);
-      const Real ry = yi - (f.y(j) + shift_y);
-      const Real r2 = rx * rx + ry * ry;
-      const Real w = f.mass(j) * f.kernel.value_sq(r2);
+      const Separation<S> d = separation<S>(*this, xi, yi, f.x, f.y, j);
+      const S w = S(f.mass(j)) * f.kernel.value_sq(d.r2);
       // & rather than &&: no branch, so the block vectorises.
-      lane_sum[lane] += (valid & (r2 < cutoff2) & f.contributes(f.kind, j)) ? w : Real(0);
+      lane_sum[lane] += (valid & (d.r2 < cutoff2) & f.contributes(f.kind, j)) ? w : S(0);
     }
   };
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     const Real support = kernel.support();
-    Sum sum{*this, x(i), y(i), support * support, static_cast<int>(x.extent(0))};
+    Sum sum{{static_cast<int>(x.extent(0))}, *this, x(i), y(i), S(support * support)};
     for_each_candidate_range(cells, x(i), y(i), support, sum);
     rho(i) = sum_lanes(sum.lane_sum);
   }

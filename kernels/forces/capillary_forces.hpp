@@ -9,23 +9,26 @@
 
 namespace capsph {
 
-// What a policy sees of one pair (i fluid, j any, j != i, r < the largest cut-off). Policies
-// compute without branches and multiply their result by their own range test, so the pair loop
-// vectorises; divisions by r are guarded (r = 0: two particles on one spot) so a masked-out
-// pair never makes an infinity that the mask would turn into NaN.
+// What a policy sees of one pair (i fluid, j any, j != i, r < the largest cut-off), in the pair
+// arithmetic S (double, or float in mixed and float precision). Policies compute without
+// branches and multiply their result by their own range test, so the pair loop vectorises;
+// divisions by r are guarded (r = 0: two particles on one spot) so a masked-out pair never
+// makes an infinity that the mask would turn into NaN.
+template <class S>
 struct CapillaryPair {
   int j;
-  Real solid_j;  // 1 if j is a solid particle, else 0 (a number, not a bool: GCC 12 vectorises
-                 // the loop only when its masks are numbers)
-  Real rx, ry, r2, r;  // r_ij = x_i - x_j
-  Real vx, vy;         // v_i - v_j
-  Real m_i, m_j;
+  S solid_j;  // 1 if j is a solid particle, else 0 (a number, not a bool: GCC 12 vectorises
+              // the loop only when its masks are numbers)
+  S rx, ry, r2, r;  // r_ij = x_i - x_j
+  S vx, vy;         // v_i - v_j
+  S m_i, m_j;
   int mat_i, mat_j;
 };
 
 struct NoPairForce {
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return 0; }
-  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair&, Real&, Real&) const {}
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair<S>&, S&, S&) const {}
 };
 
 // F_ij = s_ab shape(r) e_ij on i, for fluid-fluid and fluid-solid pairs alike.
@@ -35,10 +38,11 @@ struct PairwiseForce {
   Kokkos::View<const Real*, MemorySpace> strength;  // num_materials^2
   int num_materials;
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return shape.range(); }
-  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair& p, Real& ax, Real& ay) const {
-    const Real acts = Real((p.r < shape.range()) & (p.r > 0));
-    const Real f = acts * strength(p.mat_i * num_materials + p.mat_j) * shape.value(p.r) /
-                   ((p.r + Real(p.r == 0)) * p.m_i);
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair<S>& p, S& ax, S& ay) const {
+    const S acts = S((p.r < S(shape.range())) & (p.r > 0));
+    const S f = acts * S(strength(p.mat_i * num_materials + p.mat_j)) * shape.value(p.r) /
+                ((p.r + S(p.r == 0)) * p.m_i);
     ax += f * p.rx;
     ay += f * p.ry;
   }
@@ -46,7 +50,8 @@ struct PairwiseForce {
 
 struct NoWallForce {
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return 0; }
-  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair&, Real&, Real&) const {}
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair<S>&, S&, S&) const {}
 };
 
 // Monaghan & Kajtar (2009): f = (K/beta) (r / |r|^2) Phi(q) 2 m_k/(m_a + m_k), q = |r|/h < 2,
@@ -54,13 +59,14 @@ struct NoWallForce {
 struct MonaghanKajtarWall {
   Real k_over_beta, h;
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return 2 * h; }
-  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair& p, Real& ax, Real& ay) const {
-    const Real q = p.r / h;
-    const Real acts = p.solid_j * Real((p.r > 0) & (q < 2));
-    const Real t = 2 - q, t2 = t * t;
-    const Real phi = Real(1.77 / 32) * (1 + Real(2.5) * q + 2 * q * q) * t2 * t2 * t;
-    const Real f = acts * k_over_beta * phi * 2 * p.m_j /
-                   ((p.m_i + p.m_j) * (p.r2 + Real(p.r2 == 0)));
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair<S>& p, S& ax, S& ay) const {
+    const S q = p.r / S(h);
+    const S acts = p.solid_j * S((p.r > 0) & (q < 2));
+    const S t = 2 - q, t2 = t * t;
+    const S phi = S(1.77 / 32) * (1 + S(2.5) * q + 2 * q * q) * t2 * t2 * t;
+    const S f = acts * S(k_over_beta) * phi * 2 * p.m_j /
+                ((p.m_i + p.m_j) * (p.r2 + S(p.r2 == 0)));
     ax += f * p.rx;
     ay += f * p.ry;
   }
@@ -68,7 +74,8 @@ struct MonaghanKajtarWall {
 
 struct NoInterfacialViscosity {
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return 0; }
-  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair&, Real&, Real&) const {}
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair<S>&, S&, S&) const {}
 };
 
 // The paper's interfacial viscous force: F_l = -2 eta* (v_l - v_s) per liquid-solid pair within
@@ -76,14 +83,16 @@ struct NoInterfacialViscosity {
 struct InterfacialViscousForce {
   Real eta, cut;
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return cut; }
-  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair& p, Real& ax, Real& ay) const {
-    const Real f = p.solid_j * Real(p.r <= cut) * (-2 * eta / p.m_i);
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair<S>& p, S& ax, S& ay) const {
+    const S f = p.solid_j * S(p.r <= S(cut)) * (S(-2 * eta) / p.m_i);
     ax += f * p.vx;
     ay += f * p.vy;
   }
 };
 
-template <class Pair, class Wall, class Interfacial, class MemorySpace>
+// S: the arithmetic of the pair sums (double, or float in mixed and float precision).
+template <class Pair, class Wall, class Interfacial, class MemorySpace, class S = Real>
 struct CapillaryForces {
   Pair pair;
   Wall wall;
@@ -99,29 +108,30 @@ struct CapillaryForces {
 
   // Sums the candidate runs, one accumulator pair per vector lane (pair_loop.hpp); the state is
   // in the list's cell order.
-  struct Sum {
+  struct Sum : LaneWalk<Sum> {
     const CapillaryForces& f;
-    int i, n;
-    Real xi, yi, cutoff2, vxi, vyi, m_i;
+    int i;
+    Real xi, yi, vxi, vyi;
+    S cutoff2, m_i;
     int mat_i;
-    Real shift_x = 0, shift_y = 0;
-    Real lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
+    S lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
 
-    KOKKOS_FORCEINLINE_FUNCTION void operator()(const int begin, const int end, const Real sx,
-                                                const Real sy) {
-      shift_x = sx;
-      shift_y = sy;
-      for_each_lane(begin, end, n, *this);
-    }
     KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
-      const Real rx = xi - (f.x(j) + shift_x);
-      const Real ry = yi - (f.y(j) + shift_y);
-      const Real r2 = rx * rx + ry * ry;
-      const Real counts = Real(valid & (r2 < cutoff2) & (j != i));
-      const CapillaryPair p{j,  Real(f.kind(j) != static_cast<int>(ParticleKind::fluid)),
-                            rx, ry, r2, math::sqrt(r2), vxi - f.vx(j), vyi - f.vy(j), m_i,
-                            f.mass(j), mat_i, f.material(j)};
-      Real pair_ax = 0, pair_ay = 0;
+      const Separation<S> d = separation<S>(*this, xi, yi, f.x, f.y, j);
+      const S counts = S(valid & (d.r2 < cutoff2) & (j != i));
+      const CapillaryPair<S> p{j,
+                               S(f.kind(j) != static_cast<int>(ParticleKind::fluid)),
+                               d.rx,
+                               d.ry,
+                               d.r2,
+                               math::sqrt(d.r2),
+                               S(vxi - f.vx(j)),
+                               S(vyi - f.vy(j)),
+                               m_i,
+                               S(f.mass(j)),
+                               mat_i,
+                               f.material(j)};
+      S pair_ax = 0, pair_ay = 0;
       f.pair.add(p, pair_ax, pair_ay);
       f.wall.add(p, pair_ax, pair_ay);
       f.interfacial.add(p, pair_ax, pair_ay);
@@ -133,8 +143,8 @@ struct CapillaryForces {
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     if (kind(i) != static_cast<int>(ParticleKind::fluid)) return;
     const Real c = cutoff();
-    Sum sum{*this, i, static_cast<int>(x.extent(0)), x(i), y(i), c * c, vx(i), vy(i), mass(i),
-            material(i)};
+    Sum sum{{static_cast<int>(x.extent(0))}, *this, i, x(i), y(i), vx(i), vy(i), S(c * c),
+            S(mass(i)), material(i)};
     for_each_candidate_range(cells, x(i), y(i), c, sum);
     ax(i) += sum_lanes(sum.lane_ax);
     ay(i) += sum_lanes(sum.lane_ay);

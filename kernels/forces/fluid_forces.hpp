@@ -15,36 +15,44 @@
 
 namespace capsph {
 
-// What a viscosity policy sees of one pair. Policies compute without branches (selects), so
-// the pair loop vectorises.
+// What a viscosity policy sees of one pair, in the pair arithmetic S (double, or float in mixed
+// and float precision). Policies compute without branches (selects), so the pair loop
+// vectorises.
+template <class S>
 struct PairState {
   int j;
-  Real rx, ry, r2;     // r_ij = x_i - x_j
-  Real vx, vy;         // v_ij = v_i - v_j
-  Real gx, gy;         // grad_i W_ij
-  Real rho_i, rho_j;
-  Real c_i, c_j;       // sound speeds
-  Real mu_i, mu_j;     // dynamic viscosities
+  S rx, ry, r2;     // r_ij = x_i - x_j
+  S vx, vy;         // v_ij = v_i - v_j
+  S gx, gy;         // grad_i W_ij
+  S rho_i, rho_j;
+  S c_i, c_j;       // sound speeds
+  S mu_i, mu_j;     // dynamic viscosities
 };
 
 struct NoViscosity {
-  KOKKOS_INLINE_FUNCTION Real artificial(const PairState&) const { return 0; }
-  KOKKOS_INLINE_FUNCTION void laminar(const PairState&, Real, Real&, Real&) const {}
+  template <class S>
+  KOKKOS_INLINE_FUNCTION S artificial(const PairState<S>&) const {
+    return 0;
+  }
+  template <class S>
+  KOKKOS_INLINE_FUNCTION void laminar(const PairState<S>&, S, S&, S&) const {}
 };
 
 // Monaghan: Pi_ij = (-alpha cbar mu_ij + beta mu_ij^2)/rhobar when v_ij.r_ij < 0,
 // mu_ij = h v_ij.r_ij/(r^2 + 0.01 h^2).
 struct ArtificialViscosity {
   Real alpha, beta, h;
-  KOKKOS_INLINE_FUNCTION Real artificial(const PairState& s) const {
-    const Real vr = s.vx * s.rx + s.vy * s.ry;
-    const Real mu = h * vr / (s.r2 + Real(0.01) * h * h);
-    const Real cbar = Real(0.5) * (s.c_i + s.c_j);
-    const Real rhobar = Real(0.5) * (s.rho_i + s.rho_j);
+  template <class S>
+  KOKKOS_INLINE_FUNCTION S artificial(const PairState<S>& s) const {
+    const S vr = s.vx * s.rx + s.vy * s.ry;
+    const S mu = S(h) * vr / (s.r2 + S(Real(0.01) * h * h));
+    const S cbar = S(0.5) * (s.c_i + s.c_j);
+    const S rhobar = S(0.5) * (s.rho_i + s.rho_j);
     // Multiplied by the approach test rather than selected: GCC 12 does not vectorise the select.
-    return Real(vr < 0) * (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+    return S(vr < 0) * (-S(alpha) * cbar * mu + S(beta) * mu * mu) / rhobar;
   }
-  KOKKOS_INLINE_FUNCTION void laminar(const PairState&, Real, Real&, Real&) const {}
+  template <class S>
+  KOKKOS_INLINE_FUNCTION void laminar(const PairState<S>&, S, S&, S&) const {}
 };
 
 // Morris et al. 1997, eq. (8). Adds m_j * (...) v_ij to (ax, ay).
@@ -59,17 +67,21 @@ template <class MemorySpace>
 struct LaminarViscosity {
   Real h;
   Kokkos::View<const Real*, MemorySpace> surface_nx, surface_ny, surface_depth;
-  KOKKOS_INLINE_FUNCTION Real artificial(const PairState&) const { return 0; }
-  KOKKOS_INLINE_FUNCTION void laminar(const PairState& s, Real mj, Real& ax, Real& ay) const {
-    const Real rdotg = s.rx * s.gx + s.ry * s.gy;
-    const Real coef = mj * (s.mu_i + s.mu_j) * rdotg /
-                      (s.rho_i * s.rho_j * (s.r2 + Real(0.01) * h * h));
+  template <class S>
+  KOKKOS_INLINE_FUNCTION S artificial(const PairState<S>&) const {
+    return 0;
+  }
+  template <class S>
+  KOKKOS_INLINE_FUNCTION void laminar(const PairState<S>& s, S mj, S& ax, S& ay) const {
+    const S rdotg = s.rx * s.gx + s.ry * s.gy;
+    const S coef = mj * (s.mu_i + s.mu_j) * rdotg /
+                   (s.rho_i * s.rho_j * (s.r2 + S(Real(0.01) * h * h)));
     // Wall particles (depth > 0) extrapolate; fluid ones (depth 0) take beta = 1.
-    constexpr Real beta_max = Real(4);
-    const Real depth_j = surface_depth(s.j);
-    const Real d_i = s.rx * surface_nx(s.j) + s.ry * surface_ny(s.j) - depth_j;
-    const Real beta_wall = d_i > depth_j / (beta_max - 1) ? 1 + depth_j / d_i : beta_max;
-    const Real beta = depth_j > 0 ? beta_wall : Real(1);
+    constexpr S beta_max = S(4);
+    const S depth_j = S(surface_depth(s.j));
+    const S d_i = s.rx * S(surface_nx(s.j)) + s.ry * S(surface_ny(s.j)) - depth_j;
+    const S beta_wall = d_i > depth_j / (beta_max - 1) ? 1 + depth_j / d_i : beta_max;
+    const S beta = depth_j > 0 ? beta_wall : S(1);
     ax += coef * beta * s.vx;
     ay += coef * beta * s.vy;
   }
@@ -79,13 +91,18 @@ template <class MemorySpace>
 struct ArtificialAndLaminarViscosity {
   ArtificialViscosity av;
   LaminarViscosity<MemorySpace> lv;
-  KOKKOS_INLINE_FUNCTION Real artificial(const PairState& s) const { return av.artificial(s); }
-  KOKKOS_INLINE_FUNCTION void laminar(const PairState& s, Real mj, Real& ax, Real& ay) const {
+  template <class S>
+  KOKKOS_INLINE_FUNCTION S artificial(const PairState<S>& s) const {
+    return av.artificial(s);
+  }
+  template <class S>
+  KOKKOS_INLINE_FUNCTION void laminar(const PairState<S>& s, S mj, S& ax, S& ay) const {
     lv.laminar(s, mj, ax, ay);
   }
 };
 
-template <class Kernel, class Viscosity, class MemorySpace>
+// S: the arithmetic of the pair sums (double, or float in mixed and float precision).
+template <class Kernel, class Viscosity, class MemorySpace, class S = Real>
 struct FluidForces {
   using RealView = Kokkos::View<Real*, MemorySpace>;
   using ConstRealView = Kokkos::View<const Real*, MemorySpace>;
@@ -104,38 +121,41 @@ struct FluidForces {
 
   // Sums the candidate runs, one accumulator pair per vector lane (pair_loop.hpp); the state is
   // in the list's cell order.
-  struct Sum {
+  struct Sum : LaneWalk<Sum> {
     const FluidForces& f;
-    int i, n;
-    Real xi, yi, cutoff2, vxi, vyi, rho_i, p_term_i, c_i, mu_i;
-    Real shift_x = 0, shift_y = 0;
-    Real lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
+    int i;
+    Real xi, yi, vxi, vyi;
+    S cutoff2, rho_i, p_term_i, c_i, mu_i;
+    S lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
 
-    KOKKOS_FORCEINLINE_FUNCTION void operator()(const int begin, const int end, const Real sx,
-                                                const Real sy) {
-      shift_x = sx;
-      shift_y = sy;
-      for_each_lane(begin, end, n, *this);
-    }
     KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
-      const Real rx = xi - (f.x(j) + shift_x);
-      const Real ry = yi - (f.y(j) + shift_y);
-      const Real r2 = rx * rx + ry * ry;
+      const Separation<S> d = separation<S>(*this, xi, yi, f.x, f.y, j);
       // & and |, not && and ||: no branches, so the block vectorises.
       const bool counts =
-          valid & (r2 < cutoff2) & (j != i) &
+          valid & (d.r2 < cutoff2) & (j != i) &
           (f.include_solids | (f.kind(j) == static_cast<int>(ParticleKind::fluid)));
-      const Real gf = f.kernel.gradient_factor_sq(r2);
+      const S gf = f.kernel.gradient_factor_sq(d.r2);
       const MaterialParams& mat_j = f.materials(f.material(j));
-      const PairState s{j,       rx,      ry,    r2,       vxi - f.vx(j),     vyi - f.vy(j),
-                        rx * gf, ry * gf, rho_i, f.rho(j), c_i,               mat_j.sound_speed,
-                        mu_i,    mat_j.viscosity};
-      const Real mj = f.mass(j);
-      const Real pij = p_term_i + f.p(j) / (s.rho_j * s.rho_j) + f.viscosity.artificial(s);
-      Real pair_ax = -mj * pij * s.gx, pair_ay = -mj * pij * s.gy;
+      const PairState<S> s{j,
+                           d.rx,
+                           d.ry,
+                           d.r2,
+                           S(vxi - f.vx(j)),
+                           S(vyi - f.vy(j)),
+                           d.rx * gf,
+                           d.ry * gf,
+                           rho_i,
+                           S(f.rho(j)),
+                           c_i,
+                           S(mat_j.sound_speed),
+                           mu_i,
+                           S(mat_j.viscosity)};
+      const S mj = S(f.mass(j));
+      const S pij = p_term_i + S(f.p(j)) / (s.rho_j * s.rho_j) + f.viscosity.artificial(s);
+      S pair_ax = -mj * pij * s.gx, pair_ay = -mj * pij * s.gy;
       f.viscosity.laminar(s, mj, pair_ax, pair_ay);
-      lane_ax[lane] += counts ? pair_ax : Real(0);
-      lane_ay[lane] += counts ? pair_ay : Real(0);
+      lane_ax[lane] += counts ? pair_ax : S(0);
+      lane_ay[lane] += counts ? pair_ay : S(0);
     }
   };
 
@@ -148,8 +168,18 @@ struct FluidForces {
     const Real rho_i = rho(i);
     const MaterialParams& mat_i = materials(material(i));
     const Real support = kernel.support();
-    Sum sum{*this, i, static_cast<int>(x.extent(0)), x(i), y(i), support * support, vx(i), vy(i),
-            rho_i, p(i) / (rho_i * rho_i), mat_i.sound_speed, mat_i.viscosity};
+    Sum sum{{static_cast<int>(x.extent(0))},
+            *this,
+            i,
+            x(i),
+            y(i),
+            vx(i),
+            vy(i),
+            S(support * support),
+            S(rho_i),
+            S(p(i) / (rho_i * rho_i)),
+            S(mat_i.sound_speed),
+            S(mat_i.viscosity)};
     for_each_candidate_range(cells, x(i), y(i), support, sum);
     ax(i) = sum_lanes(sum.lane_ax) + gravity_x;
     ay(i) = sum_lanes(sum.lane_ay) + gravity_y;

@@ -14,8 +14,9 @@ struct CosinePairForce {
   explicit CosinePairForce(Real range)
       : h_p(range), k(3 * Real(3.14159265358979323846) / (2 * range)) {}
   KOKKOS_INLINE_FUNCTION Real range() const { return h_p; }
-  KOKKOS_FORCEINLINE_FUNCTION Real value(const Real r) const {
-    return r <= h_p ? math::cos(k * r) : Real(0);
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION S value(const S r) const {
+    return r <= S(h_p) ? S(math::cos(S(k) * r)) : S(0);
   }
 };
 
@@ -28,15 +29,18 @@ struct SplinePairForce {
   SplinePairForce(Real range, Real ratio, Real repulsion, Real attraction)
       : h2(range), h1(ratio * range), a(repulsion), b(attraction) {}
   // Both pieces computed and masked, not branched: the capillary pair loop vectorises.
-  KOKKOS_FORCEINLINE_FUNCTION static Real psi(const Real q) {
-    const Real inner = 1 - 6 * q * q + 6 * q * q * q;
-    const Real t = 1 - q;
-    const Real outer = 2 * t * t * t;
-    return inner * Real(q < Real(0.5)) + outer * Real((q >= Real(0.5)) & (q < 1));
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION static S psi(const S q) {
+    const S inner = 1 - 6 * q * q + 6 * q * q * q;
+    const S t = 1 - q;
+    const S outer = 2 * t * t * t;
+    return inner * S(q < S(0.5)) + outer * S((q >= S(0.5)) & (q < 1));
   }
   KOKKOS_INLINE_FUNCTION Real range() const { return h2; }
-  KOKKOS_FORCEINLINE_FUNCTION Real value(const Real r) const {
-    return a * psi(r / h1) - b * psi(r / h2);
+  // S: the pair loop's arithmetic (double, or float in mixed precision).
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION S value(const S r) const {
+    return S(a) * psi(r / S(h1)) - S(b) * psi(r / S(h2));
   }
 };
 

@@ -7,6 +7,8 @@
 // During a relaxation phase each kick also multiplies fluid velocities by exp(-zeta dt/2)
 // (exact decay of dv/dt = -zeta v over the half step). Solids do not kick: the drift moves them by the exact integral of their prescribed velocity
 // and sets their velocity to its value at t + dt.
+// In float precision (core/precision.hpp) every position and velocity a step stores is rounded
+// to float, as a float code would hold it.
 #include "core/types.hpp"
 #include "motion/prescribed_motion.hpp"
 
@@ -26,6 +28,11 @@ struct Leapfrog {
   MotionTable<MemorySpace> motions;  // indexed by group; groups >= extent are fixed
   Real dt, t;                         // step size and the time at the start of the step
   Real damping = 1;                   // factor applied to fluid velocities after a kick (<= 1)
+  bool store_float = false;           // round what is stored to float (float precision)
+
+  KOKKOS_INLINE_FUNCTION Real stored(const Real v) const {
+    return store_float ? Real(static_cast<float>(v)) : v;
+  }
 
   KOKKOS_INLINE_FUNCTION bool is_fluid(const int i) const {
     return kind(i) == static_cast<int>(ParticleKind::fluid);
@@ -34,14 +41,14 @@ struct Leapfrog {
   KOKKOS_INLINE_FUNCTION void operator()(Kick, const int i) const {
     if (!is_fluid(i)) return;
     const Real half = Real(0.5) * dt;
-    vx(i) = damping * (vx(i) + half * ax(i));
-    vy(i) = damping * (vy(i) + half * ay(i));
+    vx(i) = stored(damping * (vx(i) + half * ax(i)));
+    vy(i) = stored(damping * (vy(i) + half * ay(i)));
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(Drift, const int i) const {
     if (is_fluid(i)) {
-      x(i) += dt * vx(i);
-      y(i) += dt * vy(i);
+      x(i) = stored(x(i) + dt * vx(i));
+      y(i) = stored(y(i) + dt * vy(i));
       return;
     }
     const int g = group(i);
@@ -49,11 +56,11 @@ struct Leapfrog {
     const PrescribedMotion& m = motions(g);
     Real dx, dy;
     m.displacement(t, t + dt, dx, dy);
-    x(i) += dx;
-    y(i) += dy;
+    x(i) = stored(x(i) + dx);
+    y(i) = stored(y(i) + dy);
     const Real phi = m.profile(t + dt);
-    vx(i) = m.vx * phi;
-    vy(i) = m.vy * phi;
+    vx(i) = stored(m.vx * phi);
+    vy(i) = stored(m.vy * phi);
   }
 };
 

@@ -4,6 +4,8 @@
 #include "core/kokkos_compat.hpp"
 #include "core/types.hpp"
 
+#include <type_traits>
+
 namespace capsph {
 
 struct CubicSplineKernel {
@@ -18,29 +20,40 @@ struct CubicSplineKernel {
         norm(10 / (7 * Real(3.14159265358979323846) * smoothing_length * smoothing_length)) {}
 
   KOKKOS_INLINE_FUNCTION Real support() const { return support_factor * h; }
-  // From r^2, the form the pair loops call (the Gaussian's needs no square root).
-  KOKKOS_FORCEINLINE_FUNCTION Real value_sq(const Real r2) const { return value(math::sqrt(r2)); }
-  KOKKOS_FORCEINLINE_FUNCTION Real gradient_factor_sq(const Real r2) const {
+  // From r^2, the form the pair loops call (the Gaussian's needs no square root). S is the
+  // pair loop's arithmetic (double, or float in mixed precision).
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION S value_sq(const S r2) const {
+    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
+    return value(math::sqrt(r2));
+  }
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION S gradient_factor_sq(const S r2) const {
+    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
     return gradient_factor(math::sqrt(r2));
   }
 
-  KOKKOS_FORCEINLINE_FUNCTION Real value(const Real r) const {
-    const Real q = r * inv_h;
-    if (q < 1) return norm * (1 - Real(1.5) * q * q + Real(0.75) * q * q * q);
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION S value(const S r) const {
+    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
+    const S q = r * S(inv_h);
+    if (q < 1) return S(norm) * (1 - S(1.5) * q * q + S(0.75) * q * q * q);
     if (q < 2) {
-      const Real t = 2 - q;
-      return norm * Real(0.25) * t * t * t;
+      const S t = 2 - q;
+      return S(norm) * S(0.25) * t * t * t;
     }
     return 0;
   }
   // (1/r) dW/dr: dW/dq = norm (-3q + 2.25q^2) for q < 1 and -0.75 norm (2 - q)^2 for q < 2.
-  KOKKOS_FORCEINLINE_FUNCTION Real gradient_factor(const Real r) const {
-    const Real q = r * inv_h;
-    const Real inv_h2 = inv_h * inv_h;
-    if (q < 1) return norm * inv_h2 * (-3 + Real(2.25) * q);
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION S gradient_factor(const S r) const {
+    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
+    const S q = r * S(inv_h);
+    const S norm_h2 = S(norm * (inv_h * inv_h));
+    if (q < 1) return norm_h2 * (-3 + S(2.25) * q);
     if (q < 2) {
-      const Real t = 2 - q;
-      return -Real(0.75) * norm * inv_h2 * t * t / q;
+      const S t = 2 - q;
+      return -S(0.75) * norm_h2 * t * t / q;
     }
     return 0;
   }

@@ -13,6 +13,10 @@
 // (truncation below r^14/14! < 5e-18, a twentieth of an ulp of 1), and 2^-m is built from its
 // exponent bits (exact).
 // Measured against std::exp on [-708, 0]: within 2 ulp (tests/smoothing/test_exp_nonpositive.cpp).
+// The float version (the pair loops' mixed and float precision) is the same method with a
+// degree-7 polynomial (truncation below r^8/8! < 5.2e-9, a twentieth of a float ulp of 1); its
+// input is clamped to -87 so 2^-m stays a normal float, which only changes results below
+// exp(-87) = 1.6e-38 (1e-34 of a kernel's peak).
 #include "core/kokkos_compat.hpp"
 #include "core/types.hpp"
 
@@ -52,6 +56,31 @@ KOKKOS_FORCEINLINE_FUNCTION double exp_nonpositive(const double x) {
   // the defined way to reinterpret bits and compiles to a register move.
   const std::uint64_t bits = (1023u - (shifted_bits & 0xffffffffu)) << 52;
   double scale;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return p * scale;
+}
+
+KOKKOS_FORCEINLINE_FUNCTION float exp_nonpositive(const float x_in) {
+  constexpr float log2e = 1.44269504f;
+  constexpr float ln2_hi = 0.693145752f;  // 0x3f317200: 9 zero bits, m ln2_hi exact for m < 2^9
+  constexpr float ln2_lo = 1.42860677e-6f;
+  constexpr float shifter = 12582912.0f;   // 1.5 * 2^23
+  const float x = x_in > -87.0f ? x_in : -87.0f;
+  const float shifted = -x * log2e + shifter;
+  const float m = shifted - shifter;
+  std::uint32_t shifted_bits;
+  std::memcpy(&shifted_bits, &shifted, sizeof shifted_bits);
+  const float r = (x + m * ln2_hi) + m * ln2_lo;
+  float p = 1.0f / 5040.0f;  // 1/7!
+  p = p * r + 1.0f / 720.0f;
+  p = p * r + 1.0f / 120.0f;
+  p = p * r + 1.0f / 24.0f;
+  p = p * r + 1.0f / 6.0f;
+  p = p * r + 0.5f;
+  p = p * r + 1.0f;
+  p = p * r + 1.0f;
+  const std::uint32_t bits = (127u - (shifted_bits & 0x3fffffu)) << 23;
+  float scale;
   std::memcpy(&scale, &bits, sizeof scale);
   return p * scale;
 }

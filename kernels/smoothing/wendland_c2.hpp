@@ -3,6 +3,8 @@
 #include "core/kokkos_compat.hpp"
 #include "core/types.hpp"
 
+#include <type_traits>
+
 namespace capsph {
 
 struct WendlandC2Kernel {
@@ -17,25 +19,36 @@ struct WendlandC2Kernel {
         norm(7 / (4 * Real(3.14159265358979323846) * smoothing_length * smoothing_length)) {}
 
   KOKKOS_INLINE_FUNCTION Real support() const { return support_factor * h; }
-  // From r^2, the form the pair loops call (the Gaussian's needs no square root).
-  KOKKOS_FORCEINLINE_FUNCTION Real value_sq(const Real r2) const { return value(math::sqrt(r2)); }
-  KOKKOS_FORCEINLINE_FUNCTION Real gradient_factor_sq(const Real r2) const {
+  // From r^2, the form the pair loops call (the Gaussian's needs no square root). S is the
+  // pair loop's arithmetic (double, or float in mixed precision).
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION S value_sq(const S r2) const {
+    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
+    return value(math::sqrt(r2));
+  }
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION S gradient_factor_sq(const S r2) const {
+    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
     return gradient_factor(math::sqrt(r2));
   }
 
-  KOKKOS_FORCEINLINE_FUNCTION Real value(const Real r) const {
-    const Real q = r * inv_h;
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION S value(const S r) const {
+    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
+    const S q = r * S(inv_h);
     if (q >= 2) return 0;
-    const Real t = 1 - Real(0.5) * q;
-    const Real t2 = t * t;
-    return norm * t2 * t2 * (2 * q + 1);
+    const S t = 1 - S(0.5) * q;
+    const S t2 = t * t;
+    return S(norm) * t2 * t2 * (2 * q + 1);
   }
   // dW/dq = -5 q norm (1 - q/2)^3, so (1/r) dW/dr = -5 norm (1 - q/2)^3 / h^2.
-  KOKKOS_FORCEINLINE_FUNCTION Real gradient_factor(const Real r) const {
-    const Real q = r * inv_h;
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION S gradient_factor(const S r) const {
+    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
+    const S q = r * S(inv_h);
     if (q >= 2) return 0;
-    const Real t = 1 - Real(0.5) * q;
-    return -5 * norm * inv_h * inv_h * t * t * t;
+    const S t = 1 - S(0.5) * q;
+    return S(-5 * norm * inv_h * inv_h) * t * t * t;
   }
 };
 

@@ -52,10 +52,41 @@ KOKKOS_FORCEINLINE_FUNCTION void for_each_lane(const int begin, const int end, c
 }
 
 // Sum of the lane accumulators, in lane order.
-KOKKOS_FORCEINLINE_FUNCTION Real sum_lanes(const Real (&lanes)[simd_lanes]) {
-  Real sum = 0;
+template <class S>
+KOKKOS_FORCEINLINE_FUNCTION S sum_lanes(const S (&lanes)[simd_lanes]) {
+  S sum = 0;
   for (int lane = 0; lane < simd_lanes; ++lane) sum += lanes[lane];
   return sum;
+}
+
+// Base of a kernel's run visitor: Derived provides term(k, lane, valid) and gets the run's
+// periodic shift (add it to x_k, y_k) from here. n: particles in the state.
+template <class Derived>
+struct LaneWalk {
+  int n;
+  Real shift_x = 0, shift_y = 0;
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(const int begin, const int end, const Real sx,
+                                              const Real sy) {
+    shift_x = sx;
+    shift_y = sy;
+    for_each_lane(begin, end, n, static_cast<Derived&>(*this));
+  }
+};
+
+// r_ij = (xi, yi) - x_j (the periodic image next to i) and r^2, in the pair arithmetic S.
+// The difference is taken in double, then rounded: in mixed precision the positions stay double
+// and only the separation, small next to the coordinates, is rounded to float.
+template <class S>
+struct Separation {
+  S rx, ry, r2;
+};
+template <class S, class Walk, class PositionView>
+KOKKOS_FORCEINLINE_FUNCTION Separation<S> separation(const Walk& walk, const Real xi,
+                                                     const Real yi, const PositionView& x,
+                                                     const PositionView& y, const int j) {
+  const S rx = static_cast<S>(xi - (x(j) + walk.shift_x));
+  const S ry = static_cast<S>(yi - (y(j) + walk.shift_y));
+  return {rx, ry, rx * rx + ry * ry};
 }
 
 namespace detail {

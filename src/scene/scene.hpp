@@ -6,6 +6,7 @@
 // walls into particles; the solver reads only this struct, never the TOML.
 #include "core/types.hpp"
 #include "neighbours/cell_grid.hpp"
+#include "core/precision.hpp"
 #include "smoothing/smoothing_kernel.hpp"
 
 #include <array>
@@ -128,6 +129,7 @@ struct Scene {
   Real spacing = 0;             // lattice spacing L0 (m)
   Real h_over_spacing = 1.3;    // h / L0
   SmoothingKernelKind kernel = SmoothingKernelKind::gaussian;
+  Precision precision = Precision::double_;  // arithmetic of the pair sums and the state
 
   // Time
   Real end_time = 0;            // s

@@ -81,7 +81,8 @@ std::string describe_scene(const Scene& s) {
     << "spacing = " << number(s.spacing) << "  # m (L0)\n"
     << "h_over_spacing = " << number(s.h_over_spacing)
     << "  # h = " << detail::format_short(s.smoothing_length()) << " m\n"
-    << "kernel = " << quoted(smoothing_kernel_name(s.kernel)) << "\n";
+    << "kernel = " << quoted(smoothing_kernel_name(s.kernel)) << "\n"
+    << "precision = " << quoted(precision_name(s.precision)) << "\n";
 
   o << "\n[time]\n"
     << "end = " << number(s.end_time) << "  # s\n"

@@ -1,6 +1,7 @@
 // Reading a scene: parse, override, interpret the global tables, then the objects
 // (scene_objects.cpp), then check the particle layout (particle_builder.cpp).
 #include "scene/scene_reader.hpp"
+#include "scene/scene_precision.hpp"
 
 #include "scene/scene_capillary.hpp"
 
@@ -68,11 +69,12 @@ void read_domain(const Table& top, Scene& scene) {
 
 void read_discretisation(const Table& top, Scene& scene) {
   const Table t = top.table("discretisation", "[discretisation]",
-                            {"spacing", "h_over_spacing", "kernel", "reorder_every"});
+                            {"spacing", "h_over_spacing", "kernel", "precision", "reorder_every"});
   scene.spacing = t.real("spacing", Range::positive(), "m");
   scene.h_over_spacing = t.real("h_over_spacing", Range::closed(0.5, 4), "", 1.3);
   scene.kernel = parse_smoothing_kernel(
       t.choice("kernel", {"gaussian", "cubic_spline", "wendland_c2"}, "gaussian"));
+  scene.precision = parse_precision(t.choice("precision", {"double", "mixed", "float"}, "double"));
   if (t.has("reorder_every"))
     t.fail("reorder_every", "this key was removed: particles are now put into cell order at every "
                             "step, which the vectorised pair loops need (docs/performance.md); "
@@ -228,6 +230,7 @@ Scene parse_scene(const std::string& text, const std::string& file,
   detail::read_contact_angle_probes(top, scene);
   read_pressure_clamp(top, scene);
   check_particle_estimate(top, scene);
+  detail::check_precision_resolves_motions(scene);
 
   // Geometry on the particles themselves: empty blocks, sites outside the domain, overlaps.
   check_lattice(scene, lay_out_lattice(scene));

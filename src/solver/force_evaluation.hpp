@@ -3,12 +3,14 @@
 //
 // select_force_evaluation() is the single place where the scene's run-time choices (smoothing
 // kernel, viscosity terms) pick a compiled instantiation; the result is a plain function
-// pointer called every step, so unused terms cost nothing inside the loops.
+// pointer called every step, so unused terms cost nothing inside the loops. S is the arithmetic
+// of the pair sums; force_selection_double.cpp and force_selection_float.cpp instantiate one
+// each (force_selection.hpp declares them), so the two compile in parallel.
 #include "density/summation_density.hpp"
 #include "eos/tait.hpp"
 #include "forces/capillary_forces.hpp"
 #include "forces/fluid_forces.hpp"
-#include "solver/simulation.hpp"
+#include "solver/force_selection.hpp"
 
 namespace capsph {
 
@@ -20,11 +22,7 @@ struct FluidParticlesContribute {
   }
 };
 
-template <class MemorySpace>
-using ForceEvaluation = void (*)(const ForceParameters&, const ForceContext<MemorySpace>&,
-                                 ParticleState<MemorySpace>&);
-
-template <class ExecSpace, class Kernel, class Viscosity>
+template <class ExecSpace, class S, class Kernel, class Viscosity>
 void evaluate_density_and_forces(const ForceParameters& prm,
                                  const ForceContext<typename ExecSpace::memory_space>& ctx,
                                  ParticleState<typename ExecSpace::memory_space>& s) {
@@ -35,11 +33,11 @@ void evaluate_density_and_forces(const ForceParameters& prm,
   const Kokkos::RangePolicy<ExecSpace> all(0, s.size());
   if (prm.fluid_only_density)
     Kokkos::parallel_for("capsph::density", all,
-                         SummationDensity<Kernel, Space, FluidParticlesContribute>{
+                         SummationDensity<Kernel, Space, FluidParticlesContribute, S>{
                              kernel, cells, s.x, s.y, s.mass, s.rho, s.kind, {}});
   else
     Kokkos::parallel_for("capsph::density", all,
-                         SummationDensity<Kernel, Space>{kernel, cells, s.x, s.y, s.mass, s.rho,
+                         SummationDensity<Kernel, Space, AllParticlesContribute, S>{kernel, cells, s.x, s.y, s.mass, s.rho,
                                                          s.kind, {}});
   Kokkos::parallel_for("capsph::eos", all,
                        TaitPressure<Space>{materials, s.rho, s.material, s.p,
@@ -55,26 +53,27 @@ void evaluate_density_and_forces(const ForceParameters& prm,
   }
   Kokkos::parallel_for(
       "capsph::fluid_forces", all,
-      FluidForces<Kernel, Viscosity, Space>{kernel, viscosity, cells, materials, s.x, s.y, s.vx,
+      FluidForces<Kernel, Viscosity, Space, S>{kernel, viscosity, cells, materials, s.x, s.y, s.vx,
                                             s.vy, s.rho, s.p, s.mass, s.material, s.kind, s.ax,
                                             s.ay, prm.gravity_x, prm.gravity_y,
                                             prm.solids_in_sums});
 }
 
-template <class ExecSpace, class Kernel>
+template <class ExecSpace, class S, class Kernel>
 ForceEvaluation<typename ExecSpace::memory_space> select_viscosity(const ForceParameters& prm) {
   using Space = typename ExecSpace::memory_space;
   const bool artificial = prm.alpha > 0 || prm.beta > 0;
   if (artificial && prm.laminar)
-    return &evaluate_density_and_forces<ExecSpace, Kernel, ArtificialAndLaminarViscosity<Space>>;
-  if (artificial) return &evaluate_density_and_forces<ExecSpace, Kernel, ArtificialViscosity>;
+    return &evaluate_density_and_forces<ExecSpace, S, Kernel,
+                                        ArtificialAndLaminarViscosity<Space>>;
+  if (artificial) return &evaluate_density_and_forces<ExecSpace, S, Kernel, ArtificialViscosity>;
   if (prm.laminar)
-    return &evaluate_density_and_forces<ExecSpace, Kernel, LaminarViscosity<Space>>;
-  return &evaluate_density_and_forces<ExecSpace, Kernel, NoViscosity>;
+    return &evaluate_density_and_forces<ExecSpace, S, Kernel, LaminarViscosity<Space>>;
+  return &evaluate_density_and_forces<ExecSpace, S, Kernel, NoViscosity>;
 }
 
 // Capillary terms: pair force, repulsive walls, interfacial viscosity, added to (ax, ay).
-template <class ExecSpace, class Pair, class Wall, class Interfacial>
+template <class ExecSpace, class S, class Pair, class Wall, class Interfacial>
 void evaluate_capillary(const ForceParameters& prm,
                         const ForceContext<typename ExecSpace::memory_space>& ctx,
                         ParticleState<typename ExecSpace::memory_space>& s) {
@@ -93,47 +92,63 @@ void evaluate_capillary(const ForceParameters& prm,
   if constexpr (std::is_same_v<Interfacial, InterfacialViscousForce>)
     interfacial = InterfacialViscousForce{prm.interfacial_eta, prm.interfacial_cutoff};
   Kokkos::parallel_for("capsph::capillary_forces", Kokkos::RangePolicy<ExecSpace>(0, s.size()),
-                       CapillaryForces<Pair, Wall, Interfacial, Space>{
+                       CapillaryForces<Pair, Wall, Interfacial, Space, S>{
                            pair, wall, interfacial, ctx.cells, s.x, s.y, s.vx, s.vy, s.mass,
                            s.material, s.kind, s.ax, s.ay});
 }
 
-template <class ExecSpace, class Pair, class Wall>
+template <class ExecSpace, class S, class Pair, class Wall>
 ForceEvaluation<typename ExecSpace::memory_space> select_interfacial(const ForceParameters& prm) {
   if (prm.interfacial)
-    return &evaluate_capillary<ExecSpace, Pair, Wall, InterfacialViscousForce>;
-  return &evaluate_capillary<ExecSpace, Pair, Wall, NoInterfacialViscosity>;
+    return &evaluate_capillary<ExecSpace, S, Pair, Wall, InterfacialViscousForce>;
+  return &evaluate_capillary<ExecSpace, S, Pair, Wall, NoInterfacialViscosity>;
 }
 
-template <class ExecSpace, class Pair>
+template <class ExecSpace, class S, class Pair>
 ForceEvaluation<typename ExecSpace::memory_space> select_wall(const ForceParameters& prm) {
-  if (prm.repulsive_wall) return select_interfacial<ExecSpace, Pair, MonaghanKajtarWall>(prm);
-  return select_interfacial<ExecSpace, Pair, NoWallForce>(prm);
+  if (prm.repulsive_wall) return select_interfacial<ExecSpace, S, Pair, MonaghanKajtarWall>(prm);
+  return select_interfacial<ExecSpace, S, Pair, NoWallForce>(prm);
 }
 
-// Null when the scene enables none of the capillary terms: then no loop runs at all.
-template <class ExecSpace>
-ForceEvaluation<typename ExecSpace::memory_space> select_capillary_evaluation(
+template <class ExecSpace, class S>
+ForceEvaluation<typename ExecSpace::memory_space> select_capillary_evaluation_in(
     const ForceParameters& prm) {
   using Space = typename ExecSpace::memory_space;
   if (prm.pair_shape == PairForceShape::none && !prm.repulsive_wall && !prm.interfacial)
     return nullptr;
   switch (prm.pair_shape) {
     case PairForceShape::cosine:
-      return select_wall<ExecSpace, PairwiseForce<CosinePairForce, Space>>(prm);
+      return select_wall<ExecSpace, S, PairwiseForce<CosinePairForce, Space>>(prm);
     case PairForceShape::spline:
-      return select_wall<ExecSpace, PairwiseForce<SplinePairForce, Space>>(prm);
+      return select_wall<ExecSpace, S, PairwiseForce<SplinePairForce, Space>>(prm);
     case PairForceShape::none: break;
   }
-  return select_wall<ExecSpace, NoPairForce>(prm);
+  return select_wall<ExecSpace, S, NoPairForce>(prm);
 }
 
-template <class ExecSpace>
-ForceEvaluation<typename ExecSpace::memory_space> select_force_evaluation(
+template <class ExecSpace, class S>
+ForceEvaluation<typename ExecSpace::memory_space> select_force_evaluation_in(
     const ForceParameters& prm) {
   return with_smoothing_kernel(prm.kernel, prm.h, [&](auto kernel) {
-    return select_viscosity<ExecSpace, decltype(kernel)>(prm);
+    return select_viscosity<ExecSpace, S, decltype(kernel)>(prm);
   });
 }
+
+// Explicit instantiations of the selections for pair arithmetic S on every enabled backend
+// (force_selection_double.cpp, force_selection_float.cpp).
+#define CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Space, S)                                    \
+  template ForceEvaluation<Space::memory_space> select_force_evaluation_in<Space, S>(     \
+      const ForceParameters&);                                                           \
+  template ForceEvaluation<Space::memory_space> select_capillary_evaluation_in<Space, S>( \
+      const ForceParameters&);
+#if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)
+#define CAPSPH_INSTANTIATE_FORCE_SELECTIONS(S)               \
+  CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Kokkos::Serial, S) \
+  CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Kokkos::OpenMP, S)
+#elif defined(KOKKOS_ENABLE_OPENMP)
+#define CAPSPH_INSTANTIATE_FORCE_SELECTIONS(S) CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Kokkos::OpenMP, S)
+#else
+#define CAPSPH_INSTANTIATE_FORCE_SELECTIONS(S) CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Kokkos::Serial, S)
+#endif
 
 }  // namespace capsph

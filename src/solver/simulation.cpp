@@ -4,7 +4,7 @@
 
 #include "forces/pair_force_shapes.hpp"
 #include "integration/leapfrog.hpp"
-#include "solver/force_evaluation.hpp"
+#include "solver/force_selection.hpp"
 
 #include <cmath>
 #include <limits>
@@ -72,6 +72,7 @@ Real estimated_surface_tension(const Scene& scene) {
 ForceParameters force_parameters(const Scene& scene) {
   ForceParameters p;
   p.kernel = scene.kernel;
+  p.precision = scene.precision;
   p.h = scene.smoothing_length();
   p.alpha = scene.artificial_alpha;
   p.beta = scene.artificial_beta;
@@ -287,7 +288,8 @@ void Simulation<ExecSpace>::step() {
   // Built over the current views each time: a reorder permutes (swaps) the field views.
   auto integrator = [&] {
     return LF{state_.x,    state_.y,     state_.vx, state_.vy, state_.ax, state_.ay,
-              state_.kind, state_.group, motions_,  dt_,       time_,     damping};
+              state_.kind, state_.group, motions_,  dt_,       time_,     damping,
+              scene_.precision == Precision::float_};
   };
   using KickPolicy = Kokkos::RangePolicy<ExecSpace, typename LF::Kick>;
   using DriftPolicy = Kokkos::RangePolicy<ExecSpace, typename LF::Drift>;

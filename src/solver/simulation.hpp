@@ -23,6 +23,7 @@ struct DivergenceError : std::runtime_error {
 // Per-step physics parameters the force evaluation needs, resolved from the scene once.
 struct ForceParameters {
   SmoothingKernelKind kernel = SmoothingKernelKind::gaussian;
+  Precision precision = Precision::double_;  // the pair sums compute in float unless double
   Real h = 0;
   Real alpha = 0, beta = 0;  // artificial viscosity
   bool laminar = false;

@@ -20,6 +20,8 @@ Several checks can run in one process, separated by '+': `finite DIR + layer DIR
   tank DIR DT_LIMIT MULTIPLE [REF]  hydrostatic tank at a fixed dt: warning and p = rho0 g (H - y)
   substrate CTL DIR V START RAMP [LINEAR_REF]
                                     tube with a moving substrate, against the v = 0 branch CTL
+  refused STDERR DIR PHRASE...      a scene refused before the run: every PHRASE in the error,
+                                    the file and key named, no output directory DIR
 """
 import glob
 import math
@@ -177,6 +179,17 @@ def cmd_single_fall(out):
           "series momentum_y differs from -m g t")
     print(f"RESULT: {len(snaps)} snapshots to t = {t_end:g} s (fell {y0 - snaps[-1][2]['y'][0]:.4f} m): "
           f"max error of y against y0 - g t^2/2: {worst_y:.1e} m, of vy against -g t: {worst_v:.1e} m/s")
+
+
+def cmd_refused(stderr_path, out, *phrases):
+    with open(stderr_path) as f:
+        text = f.read()
+    check(re.search(r"capsph: error: \S+\.toml:\d+: key '[^']+'", text) is not None,
+          "the error does not name the scene file, its line and the key")
+    for phrase in phrases:
+        check(phrase in text, f"the error does not say '{phrase}'")
+    check(not os.path.exists(out), f"output directory {out} was created")
+    print(f"RESULT: refused before the run, no output; '{text.strip().splitlines()[0][:150]}...'")
 
 
 def cmd_single_exit(out, stdout_path):
@@ -601,14 +614,18 @@ def cmd_substrate(ctl, out, v, start, ramp, linear_ref=None):
     if linear_ref:
         # Linear response: a speed 1e5 times smaller must give the same normalised response as
         # 20 mm/s (the motion is not lost to rounding). The 200 mm/s run departs from the 20 mm/s
-        # one by up to 0.08 (non-linear); 0.05 allowed here, measured 0.01.
+        # one by up to 0.08 (non-linear); 0.05 allowed here, measured 0.01 (centroid) and 0.034
+        # (line). LINEAR_REF = DIR:V[:TOL] may allow more: in mixed precision the float pair sums
+        # add ~1e-7 of the accelerations (|a| ~ 100 m/s^2 in the meniscus) as noise, which over
+        # 1 ms moves the liquid by ~1e-11 m, 0.06 of the 1.8e-10 m travel at 0.0002 mm/s.
         ref_v = float(linear_ref.split(":")[1])
+        tol = float(linear_ref.split(":")[2]) if linear_ref.count(":") >= 2 else 0.05
         ref_rows, _ = substrate_response(ctl, linear_ref.split(":")[0], ref_v, start, ramp)
         dev = max(abs(a[2] / a[1] - b[2] / b[1]) for a, b in zip(rows, ref_rows) if a[1] > 0)
         dev_line = max(abs(a[3] / a[1] - b[3] / b[1]) for a, b in zip(rows, ref_rows)
                        if a[0] >= start + ramp + 5e-4 - 1e-12)
-        check(dev <= 0.05, f"centroid response differs from the {ref_v} m/s run's by {dev:.3f} (normalised)")
-        check(dev_line <= 0.05, f"line response differs from the {ref_v} m/s run's by {dev_line:.3f} (normalised)")
+        check(dev <= tol, f"centroid response differs from the {ref_v} m/s run's by {dev:.3f} (normalised)")
+        check(dev_line <= tol, f"line response differs from the {ref_v} m/s run's by {dev_line:.3f} (normalised)")
         extra = f"; normalised response = the {ref_v * 1e3:g} mm/s run's within {dev:.3f} (centroid), {dev_line:.3f} (line)"
     print(f"RESULT: after {t - start:.2e} s the substrate moved {d_s:.4e} m (error {worst_sub:.0e} m); "
           f"centroid {ratio:.3f} x, contact line {d_line / d_s:.3f} x (meniscus model {pred / d_s:.3f}, "
@@ -623,6 +640,7 @@ def main():
         "finite": cmd_finite, "single_fall": cmd_single_fall, "single_exit": cmd_single_exit,
         "layer": cmd_layer, "layer_noclamp": cmd_layer_noclamp, "column": cmd_column,
         "sigma": cmd_sigma, "dt_probe": cmd_dt_probe, "tank": cmd_tank, "substrate": cmd_substrate,
+        "refused": cmd_refused,
     }
     # Several checks in one process (saves an interpreter and h5py start per check):
     #   check_extremes.py finite DIR + layer DIR

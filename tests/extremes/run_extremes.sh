@@ -59,7 +59,7 @@ verdict() {
     actual="exit $rc (expected $expected_rc): $(cat "$out/$name.stdout" "$out/$name.stderr" | head -c 400 | tr '\n|' ' /')"
   else
     local args=("${@//\{rc\}/$rc}") extra=(+ finite "$out/$name")
-    [ "$1" = finite ] && extra=()
+    if [ "$1" = finite ] || [ "$1" = refused ]; then extra=(); fi
     result=$("${check[@]}" "${args[@]}" "${extra[@]}" 2>&1)
     [ $? -eq 0 ] || ok=0
     result=$(printf '%s\n' "$result" | grep -E '^(RESULT|FAIL)' | sed 's/^RESULT: //' |
@@ -111,6 +111,29 @@ lane_tube() {
     order=$((order + 1))
   done
 
+  # Precision at the extremes (core/precision.hpp): mixed precision keeps positions in double,
+  # so the 0.0002 mm/s substrate's 1e-13 m steps are kept as in double; float would round them
+  # away (2.3e-10 m between float coordinates near 3 mm) and is refused before any output.
+  # Its control is the rest branch in mixed precision too: float pair sums move the liquid by
+  # more than the 1.8e-10 m the substrate travels, so only a mixed control takes them out.
+  local mixed=(--set 'discretisation.precision="mixed"')
+  run_case substrate_0_mixed "$threads" "$cases/tube_quick.toml" "${branch_set[@]}" \
+    --set "motion[0].velocity=[0.0, 0.0]" "${mixed[@]}"
+  verdict 16.0 substrate_0_mixed "tube branch at rest in mixed precision (the control of the next)" \
+    "exit 0" 0 finite "$out/substrate_0_mixed"
+  name=substrate_0.0002mm_s_mixed
+  run_case "$name" "$threads" "$cases/tube_quick.toml" "${branch_set[@]}" \
+    --set "motion[0].velocity=[0.0, 2e-7]" "${mixed[@]}"
+  verdict 16.1 "$name" "the 0.0002 mm/s branch in mixed precision (double positions, float pair sums)" \
+    "exit 0; as in double: substrate displaced by v (t - t0 - ramp/2) to rounding, liquid and contact line follow, response / v = the 20 mm/s run's (0.10: float noise ~1e-11 m)" \
+    0 substrate "$out/substrate_0_mixed" "$out/$name" 2e-7 0.002 2e-4 "$out/substrate_20mm_s:2e-2:0.10"
+  name=substrate_0.0002mm_s_float
+  run_case "$name" "$threads" "$cases/tube_quick.toml" "${branch_set[@]}" \
+    --set "motion[0].velocity=[0.0, 2e-7]" --set 'discretisation.precision="float"'
+  verdict 17 "$name" "the same branch in float precision (the state rounded to float every step)" \
+    "exit 2 before any output: the error names the file, the motion and precision, and points to mixed" \
+    2 refused "$out/$name.stderr" "$out/$name" "cannot move group 'substrate'" \
+    'precision = "mixed"'
 }
 
 # ---- lane 2: a single particle, a one-particle layer, sound speed, sigma x 10, fixed time step ---

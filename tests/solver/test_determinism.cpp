@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 namespace {
 
@@ -20,11 +21,12 @@ class DeterminismTest : public ::testing::Test {};
 TYPED_TEST_SUITE(DeterminismTest, capsph::testing::Backends, capsph::testing::BackendName);
 
 template <class ExecSpace>
-ParticleState<Kokkos::HostSpace> run_dam_break(int steps) {
+ParticleState<Kokkos::HostSpace> run_dam_break(int steps, const char* precision = "double") {
   // A coarse dam break: splashing flow with walls, adaptive dt and periodic reordering.
   Scene scene = read_scene(capsph::testing::case_path("dam_break.toml"),
                            {"discretisation.spacing=0.05", "domain.min=[-0.2, -0.2]",
-                            "domain.max=[4.2, 5.0]"});
+                            "domain.max=[4.2, 5.0]",
+                            std::string("discretisation.precision=\"") + precision + "\""});
   Simulation<ExecSpace> sim(scene, build_particles(scene));
   for (int k = 0; k < steps; ++k) sim.step();
   ParticleState<Kokkos::HostSpace> copy;
@@ -32,10 +34,11 @@ ParticleState<Kokkos::HostSpace> run_dam_break(int steps) {
   return copy;
 }
 
-TYPED_TEST(DeterminismTest, BitwiseIdenticalToSerial) {
+template <class ExecSpace>
+void expect_bitwise_identical_to_serial(const char* precision) {
   const int steps = 150;
-  const auto reference = run_dam_break<Kokkos::Serial>(steps);
-  const auto result = run_dam_break<TypeParam>(steps);
+  const auto reference = run_dam_break<Kokkos::Serial>(steps, precision);
+  const auto result = run_dam_break<ExecSpace>(steps, precision);
   ASSERT_EQ(result.size(), reference.size());
   std::size_t mismatches = 0;
   visit_fields(
@@ -51,6 +54,17 @@ TYPED_TEST(DeterminismTest, BitwiseIdenticalToSerial) {
   double moved = 0;
   for (std::size_t i = 0; i < result.size(); ++i) moved += std::fabs(result.vy(i));
   EXPECT_GT(moved, 0);
+}
+
+TYPED_TEST(DeterminismTest, BitwiseIdenticalToSerial) {
+  expect_bitwise_identical_to_serial<TypeParam>("double");
+}
+// The float pair sums keep the same fixed lane order, so mixed and float are as deterministic.
+TYPED_TEST(DeterminismTest, MixedBitwiseIdenticalToSerial) {
+  expect_bitwise_identical_to_serial<TypeParam>("mixed");
+}
+TYPED_TEST(DeterminismTest, FloatBitwiseIdenticalToSerial) {
+  expect_bitwise_identical_to_serial<TypeParam>("float");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "support/case_files.hpp"
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace {
@@ -22,11 +23,14 @@ template <class ExecSpace>
 class HydrostaticTest : public ::testing::Test {};
 TYPED_TEST_SUITE(HydrostaticTest, capsph::testing::Backends, capsph::testing::BackendName);
 
-TYPED_TEST(HydrostaticTest, PressureMatchesRhoGDepth) {
+// `precision`: the scene's discretisation.precision (core/precision.hpp).
+template <class ExecSpace>
+void check_hydrostatic_pressure(const std::string& precision) {
   // The case at half its resolution (20 x 20 fluid particles) keeps the test to seconds.
   Scene scene = read_scene(capsph::testing::case_path("hydrostatic_tank.toml"),
                            {"discretisation.spacing=0.01", "domain.min=[-0.07, -0.07]",
-                            "domain.max=[0.47, 0.6]"});
+                            "domain.max=[0.47, 0.6]",
+                            "discretisation.precision=\"" + precision + "\""});
   auto initial = build_particles(scene);
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   for (std::size_t i = 0; i < initial.size(); ++i)
@@ -43,7 +47,7 @@ TYPED_TEST(HydrostaticTest, PressureMatchesRhoGDepth) {
   // The case's relaxation phase (0.3 s of damping) brings the column to rest; 0.1 s of free
   // evolution after it shows the state is an equilibrium.
   ASSERT_GT(scene.relax_time, 0);
-  Simulation<TypeParam> sim(scene, initial);
+  Simulation<ExecSpace> sim(scene, initial);
   while (sim.time() < scene.relax_time + 0.1) sim.step();
   auto s = sim.host_state();
 
@@ -74,12 +78,25 @@ TYPED_TEST(HydrostaticTest, PressureMatchesRhoGDepth) {
   EXPECT_NEAR(H, filled, L0);
   for (const auto& [y, p] : bands) {
     const double exact = rho0 * g * (H - y);
-    std::printf("hydrostatic band y = %.3f m: p = %.1f Pa, rho0 g (H - y) = %.1f Pa (%+.2f %%)\n",
-                y, p, exact, 100 * (p - exact) / exact);
+    std::printf("hydrostatic (%s) band y = %.3f m: p = %.1f Pa, rho0 g (H - y) = %.1f Pa (%+.2f %%)\n",
+                precision.c_str(), y, p, exact, 100 * (p - exact) / exact);
     EXPECT_LT(std::fabs(p - exact), 0.02 * exact) << "band at y = " << y;
   }
   std::printf("hydrostatic: fitted H = %.4f m (mass fills %.4f m), %zu bands, %ld steps\n", H,
               filled, bands.size(), sim.steps());
+}
+
+TYPED_TEST(HydrostaticTest, PressureMatchesRhoGDepth) { check_hydrostatic_pressure<TypeParam>("double"); }
+
+// Mixed and float precision (pair sums in float; in float also the stored state) must meet the
+// same analytic answer with the same tolerance: float's 6e-8 relative rounding of 0.3 m
+// coordinates and of the pair terms is far below the 2 % the test allows. One backend: the
+// precision, not the backend, is under test.
+TEST(HydrostaticPrecision, MixedMatchesRhoGDepth) {
+  check_hydrostatic_pressure<Kokkos::DefaultHostExecutionSpace>("mixed");
+}
+TEST(HydrostaticPrecision, FloatMatchesRhoGDepth) {
+  check_hydrostatic_pressure<Kokkos::DefaultHostExecutionSpace>("float");
 }
 
 }  // namespace
