@@ -16,6 +16,22 @@ void summation_density(benchmark::State& st) {
                lat.cells);
 }
 
+// The same pass with float pair sums (mixed and float precision).
+void summation_density_float(benchmark::State& st) {
+  Lattice lat = make_lattice(static_cast<int>(st.range(0)));
+  using Density = SummationDensity<GaussianKernel, Space, AllParticlesContribute, float>;
+  const Density density{lat.kernel, lat.cells.view(), lat.state.x,  lat.state.y,
+                        lat.state.mass, lat.state.rho, lat.state.kind, {}};
+  run_timed(st, [&] {
+    Kokkos::parallel_for("capsph::density", Kokkos::RangePolicy<Exec>(0, lat.state.size()),
+                         density);
+  });
+  set_counters(st, lat.state.size(),
+               count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::density_pass),
+               lat.cells);
+}
+
 }  // namespace
 
 BENCHMARK(summation_density)->Apply(lattice_sizes);
+BENCHMARK(summation_density_float)->Apply(lattice_sizes);

@@ -41,13 +41,13 @@ ForceParameters fluid_parameters(const bool artificial, const bool laminar) {
   return prm;
 }
 
-template <class Viscosity>
+template <class Viscosity, class S = Real>
 void run_fluid_forces(benchmark::State& st, const ForceParameters& prm) {
   Lattice lat = make_lattice(static_cast<int>(st.range(0)));
   const auto materials = make_materials();
   const ForceContext<Space> ctx{lat.cells.view(), materials, make_pair_strength()};
   select_force_evaluation<Exec>(prm)(prm, ctx, lat.state);  // rho and p for the timed pass
-  run_timed(st, [&] { fluid_forces_pass<Viscosity>(prm, ctx.cells, materials, lat.state); });
+  run_timed(st, [&] { fluid_forces_pass<Viscosity, S>(prm, ctx.cells, materials, lat.state); });
   set_counters(st, lat.state.size(),
                count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::force_pass),
                lat.cells);
@@ -58,6 +58,10 @@ void fluid_forces_pressure(benchmark::State& st) {
 }
 void fluid_forces_artificial(benchmark::State& st) {
   run_fluid_forces<ArtificialViscosity>(st, fluid_parameters(true, false));
+}
+// The same pass with float pair sums (mixed precision).
+void fluid_forces_artificial_float(benchmark::State& st) {
+  run_fluid_forces<ArtificialViscosity, float>(st, fluid_parameters(true, false));
 }
 void fluid_forces_artificial_laminar(benchmark::State& st) {
   run_fluid_forces<ArtificialAndLaminarViscosity<Space>>(st, fluid_parameters(true, true));
@@ -92,8 +96,10 @@ Real capillary_cutoff(const ForceParameters& prm) {
   return c;
 }
 
-void run_capillary(benchmark::State& st, const CapillaryTerms terms) {
-  const ForceParameters prm = capillary_parameters(terms);
+void run_capillary(benchmark::State& st, const CapillaryTerms terms,
+                   const Precision precision = Precision::double_) {
+  ForceParameters prm = capillary_parameters(terms);
+  prm.precision = precision;
   LatticeOptions options;
   options.solid_rows = wall_rows;
   options.max_cutoff = prm.max_cutoff();
@@ -110,13 +116,18 @@ void pair_force_spline(benchmark::State& st) { run_capillary(st, {true, false, f
 void repulsive_wall(benchmark::State& st) { run_capillary(st, {false, true, false}); }
 void interfacial_viscosity(benchmark::State& st) { run_capillary(st, {false, false, true}); }
 void capillary_all(benchmark::State& st) { run_capillary(st, {true, true, true}); }
+void capillary_all_float(benchmark::State& st) {
+  run_capillary(st, {true, true, true}, Precision::mixed);
+}
 
 }  // namespace
 
 BENCHMARK(fluid_forces_pressure)->Apply(lattice_sizes);
 BENCHMARK(fluid_forces_artificial)->Apply(lattice_sizes);
+BENCHMARK(fluid_forces_artificial_float)->Apply(lattice_sizes);
 BENCHMARK(fluid_forces_artificial_laminar)->Apply(lattice_sizes);
 BENCHMARK(pair_force_spline)->Apply(lattice_sizes);
 BENCHMARK(repulsive_wall)->Apply(lattice_sizes);
 BENCHMARK(interfacial_viscosity)->Apply(lattice_sizes);
 BENCHMARK(capillary_all)->Apply(lattice_sizes);
+BENCHMARK(capillary_all_float)->Apply(lattice_sizes);

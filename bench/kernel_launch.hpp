@@ -29,13 +29,14 @@ Viscosity make_viscosity(const ForceParameters& prm, const ParticleState<Space>&
     return {};
 }
 
-// One fluid-force pass (pressure gradient, the viscosity policy, gravity) over the current rho, p.
-template <class Viscosity>
+// One fluid-force pass (pressure gradient, the viscosity policy, gravity) over the current rho, p,
+// with pair sums in S (float: mixed and float precision).
+template <class Viscosity, class S = Real>
 void fluid_forces_pass(const ForceParameters& prm, const CellListView<Space>& cells,
                        const MaterialTable<Space>& materials, ParticleState<Space>& s) {
   const GaussianKernel kernel(prm.h);
   Kokkos::parallel_for("capsph::fluid_forces", Kokkos::RangePolicy<Exec>(0, s.size()),
-                       FluidForces<GaussianKernel, Viscosity, Space>{
+                       FluidForces<GaussianKernel, Viscosity, Space, S>{
                            kernel, make_viscosity<Viscosity>(prm, s), cells, materials, s.x, s.y,
                            s.vx, s.vy, s.rho, s.p, s.mass, s.material, s.kind, s.ax, s.ay,
                            prm.gravity_x, prm.gravity_y, prm.solids_in_sums});
