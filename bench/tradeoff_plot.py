@@ -48,7 +48,9 @@ def draw(problems, rows, refs, path):
                 y, marker = 100 * err, "o"
                 points.append((r["cpu_s"], y))
             ax.scatter(r["cpu_s"], y, c=colour, marker=marker, s=36, zorder=3)
-            status = r["status"].split(" (")[0]
+            # The status up to its first detail: "not measured", "bad input" (a refusal's
+            # message is in the tables, too long for a label).
+            status = r["status"].split(" (")[0].split(":")[0]
             ax.annotate(r["label"] if err is not None else f"{r['label']} ({status})",
                         (r["cpu_s"], y), fontsize=6.5, xytext=(3, 3), textcoords="offset points")
         front = pareto_front(points)

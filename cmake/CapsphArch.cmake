@@ -23,7 +23,7 @@ if(CAPSPH_HAVE_NO_MATH_ERRNO)
 endif()
 # Floating-point exceptions are never trapped or tested; without this flag GCC 12 treats the
 # double-to-float conversions of the float pair loops (mixed and float precision) as possibly
-# trapping and does not vectorise them. No rounding changes: double results stay bit for bit
+# trapping and does not vectorise them. Double results with the Gaussian kernel stay bit for bit
 # what they were without it (checked on the dam break and the tube).
 check_cxx_compiler_flag(-fno-trapping-math CAPSPH_HAVE_NO_TRAPPING_MATH)
 if(CAPSPH_HAVE_NO_TRAPPING_MATH)

@@ -3,12 +3,13 @@
 // W = 10/(7 pi h^2) {1 - 1.5q^2 + 0.75q^3 (q < 1); 0.25 (2 - q)^3 (1 <= q < 2)}.
 #include "core/kokkos_compat.hpp"
 #include "core/types.hpp"
+#include "smoothing/radial_kernel.hpp"
 
 #include <type_traits>
 
 namespace capsph {
 
-struct CubicSplineKernel {
+struct CubicSplineKernel : FromRadius<CubicSplineKernel> {
   static constexpr const char* name = "cubic_spline";
   static constexpr Real support_factor = 2;
 
@@ -20,19 +21,6 @@ struct CubicSplineKernel {
         norm(10 / (7 * Real(3.14159265358979323846) * smoothing_length * smoothing_length)) {}
 
   KOKKOS_INLINE_FUNCTION Real support() const { return support_factor * h; }
-  // From r^2, the form the pair loops call (the Gaussian's needs no square root). S is the
-  // pair loop's arithmetic (double, or float in mixed precision).
-  template <class S>
-  KOKKOS_FORCEINLINE_FUNCTION S value_sq(const S r2) const {
-    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
-    return value(math::sqrt(r2));
-  }
-  template <class S>
-  KOKKOS_FORCEINLINE_FUNCTION S gradient_factor_sq(const S r2) const {
-    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
-    return gradient_factor(math::sqrt(r2));
-  }
-
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION S value(const S r) const {
     static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
@@ -53,7 +41,8 @@ struct CubicSplineKernel {
     if (q < 1) return norm_h2 * (-3 + S(2.25) * q);
     if (q < 2) {
       const S t = 2 - q;
-      return -S(0.75) * norm_h2 * t * t / q;
+      // (-0.75 norm) first: the order of the double-only version before float support.
+      return -S(0.75) * S(norm) * S(inv_h * inv_h) * t * t / q;
     }
     return 0;
   }

@@ -2,12 +2,13 @@
 // Wendland C2 (2D): W = 7/(4 pi h^2) (1 - q/2)^4 (2q + 1), support 2h.
 #include "core/kokkos_compat.hpp"
 #include "core/types.hpp"
+#include "smoothing/radial_kernel.hpp"
 
 #include <type_traits>
 
 namespace capsph {
 
-struct WendlandC2Kernel {
+struct WendlandC2Kernel : FromRadius<WendlandC2Kernel> {
   static constexpr const char* name = "wendland_c2";
   static constexpr Real support_factor = 2;
 
@@ -19,19 +20,6 @@ struct WendlandC2Kernel {
         norm(7 / (4 * Real(3.14159265358979323846) * smoothing_length * smoothing_length)) {}
 
   KOKKOS_INLINE_FUNCTION Real support() const { return support_factor * h; }
-  // From r^2, the form the pair loops call (the Gaussian's needs no square root). S is the
-  // pair loop's arithmetic (double, or float in mixed precision).
-  template <class S>
-  KOKKOS_FORCEINLINE_FUNCTION S value_sq(const S r2) const {
-    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
-    return value(math::sqrt(r2));
-  }
-  template <class S>
-  KOKKOS_FORCEINLINE_FUNCTION S gradient_factor_sq(const S r2) const {
-    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
-    return gradient_factor(math::sqrt(r2));
-  }
-
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION S value(const S r) const {
     static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");

@@ -12,25 +12,30 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace capsph {
 namespace {
 
-// Distance in units in the last place between two positive doubles.
-std::int64_t ulp_distance(double a, double b) {
-  std::int64_t ia, ib;
+// Distance in units in the last place between two positive numbers of type F.
+template <class F>
+long long ulp_distance(F a, F b) {
+  using Bits = std::conditional_t<sizeof(F) == 8, std::int64_t, std::int32_t>;
+  Bits ia, ib;
   std::memcpy(&ia, &a, sizeof a);
   std::memcpy(&ib, &b, sizeof b);
   return ia > ib ? ia - ib : ib - ia;
 }
 
-TEST(ExpNonpositive, WithinTwoUlpOfStdExpOnItsDomain) {
-  std::int64_t worst = 0;
-  double worst_x = 0;
+// Largest ulp distance of exp_nonpositive from std::exp on n + 1 points of [lowest, 0].
+template <class F>
+void expect_within_two_ulp(const F lowest) {
+  long long worst = 0;
+  F worst_x = 0;
   const int n = 2000000;
   for (int k = 0; k <= n; ++k) {
-    const double x = -708.0 * k / n;
-    const std::int64_t d = ulp_distance(exp_nonpositive(x), std::exp(x));
+    const F x = lowest * static_cast<F>(k) / static_cast<F>(n);
+    const long long d = ulp_distance(exp_nonpositive(x), std::exp(x));
     if (d > worst) {
       worst = d;
       worst_x = x;
@@ -38,6 +43,8 @@ TEST(ExpNonpositive, WithinTwoUlpOfStdExpOnItsDomain) {
   }
   EXPECT_LE(worst, 2) << "at x = " << worst_x;
 }
+
+TEST(ExpNonpositive, WithinTwoUlpOfStdExpOnItsDomain) { expect_within_two_ulp(-708.0); }
 
 TEST(ExpNonpositive, ExactAtZero) {
   EXPECT_EQ(exp_nonpositive(0.0), 1.0);
@@ -59,29 +66,10 @@ TEST(ExpNonpositive, MonotoneAcrossReductionBoundaries) {
   }
 }
 
-// Distance in units in the last place between two positive floats.
-std::int32_t ulp_distance(float a, float b) {
-  std::int32_t ia, ib;
-  std::memcpy(&ia, &a, sizeof a);
-  std::memcpy(&ib, &b, sizeof b);
-  return ia > ib ? ia - ib : ib - ia;
-}
-
 // The float version (mixed and float precision): the same 2-ulp bound, from the same budget
 // (truncation 0.06 ulp, Horner about 1 ulp, the final product 0.5 ulp); measured 1 ulp.
 TEST(ExpNonpositiveFloat, WithinTwoUlpOfStdExpOnItsDomain) {
-  std::int32_t worst = 0;
-  float worst_x = 0;
-  const int n = 2000000;
-  for (int k = 0; k <= n; ++k) {
-    const float x = -87.0f * static_cast<float>(k) / n;
-    const std::int32_t d = ulp_distance(exp_nonpositive(x), std::exp(x));
-    if (d > worst) {
-      worst = d;
-      worst_x = x;
-    }
-  }
-  EXPECT_LE(worst, 2) << "at x = " << worst_x;
+  expect_within_two_ulp(-87.0f);
   EXPECT_EQ(exp_nonpositive(0.0f), 1.0f);
   EXPECT_EQ(exp_nonpositive(-0.0f), 1.0f);
 }
