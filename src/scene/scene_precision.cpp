@@ -2,10 +2,10 @@
 
 #include "scene/scene_reader.hpp"
 #include "scene/scene_toml.hpp"
+#include "solver/time_step.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 namespace capsph::detail {
@@ -17,18 +17,15 @@ Real float_spacing(const Real x) {
   return Real(std::nextafter(f, HUGE_VALF)) - Real(f);
 }
 
-// An upper bound of every time step the run takes (see the header).
+// An upper bound of every time step the run takes (see the header): the solver's acoustic
+// limit, which every adaptive step respects.
 Real largest_step(const Scene& scene) {
   if (scene.dt > 0) return scene.dt;
-  Real c_max = 0;
-  for (const Material& m : scene.materials) c_max = std::max(c_max, m.sound_speed);
-  return scene.dt_safety * 0.25 * scene.smoothing_length() / c_max;
-}
-
-std::string three_digits(const Real v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
+  TimeStepInputs in;
+  in.h = scene.smoothing_length();
+  for (const Material& m : scene.materials)
+    in.max_sound_speed = std::max(in.max_sound_speed, m.sound_speed);
+  return scene.dt_safety * time_step_limits(in).acoustic;
 }
 
 }  // namespace
@@ -49,11 +46,11 @@ void check_precision_resolves_motions(const Scene& scene) {
         m.where,
         "discretisation.precision = \"float\" cannot move group '" + m.group + "' at " +
             format_real(speed) + " m/s: its displacement per step is at most " +
-            three_digits(step) + " m (dt <= " + three_digits(dt) + " s), while float " +
-            "coordinates up to " + format_real(extent) + " m are " + three_digits(spacing) +
+            format_short(step) + " m (dt <= " + format_short(dt) + " s), while float " +
+            "coordinates up to " + format_real(extent) + " m are " + format_short(spacing) +
             " m apart, so rounding would change each step by up to " +
-            three_digits(50 * spacing / step) + " % (accepted: " +
-            three_digits(100 * float_motion_tolerance) + " %). Use precision = \"mixed\" " +
+            format_short(50 * spacing / step) + " % (accepted: " +
+            format_short(100 * float_motion_tolerance) + " %). Use precision = \"mixed\" " +
             "(double positions, float pair sums) or \"double\"");
   }
 }
