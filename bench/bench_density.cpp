@@ -1,7 +1,8 @@
 // One summation-density pass, rho_i = sum_j m_j W(r_ij) (kernels/density), on a state in cell
-// order with its cell list built, as in the solver's step.
+// order with its cell list built, as in the solver's step: by the gather loop (the GPU's) and
+// by the symmetric row sweep (the CPU threads').
 #include "lattice_setup.hpp"
-#include "density/summation_density.hpp"
+#include "density/symmetric_density.hpp"
 
 namespace {
 
@@ -11,6 +12,14 @@ using namespace capsph::bench;
 void summation_density(benchmark::State& st) {
   Lattice lat = make_lattice(static_cast<int>(st.range(0)));
   run_timed(st, [&] { compute_summation_density<Exec>(lat.kernel, lat.cells.view(), lat.state); });
+  set_counters(st, lat.state.size(),
+               count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::density_pass),
+               lat.cells);
+}
+
+void summation_density_symmetric(benchmark::State& st) {
+  Lattice lat = make_lattice(static_cast<int>(st.range(0)));
+  run_timed(st, [&] { compute_symmetric_density<Exec>(lat.kernel, lat.cells.view(), lat.state); });
   set_counters(st, lat.state.size(),
                count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::density_pass),
                lat.cells);
@@ -35,3 +44,4 @@ void summation_density_float(benchmark::State& st) {
 
 BENCHMARK(summation_density)->Apply(lattice_sizes);
 BENCHMARK(summation_density_float)->Apply(lattice_sizes);
+BENCHMARK(summation_density_symmetric)->Apply(lattice_sizes);

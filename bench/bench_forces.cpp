@@ -1,6 +1,7 @@
 // Force passes, one physics term at a time, on a state in cell order with its cell list built:
 //
-// - the fluid-force loop (kernels/forces/fluid_forces.hpp) with the pressure gradient alone, with
+// - the fluid-force gather loop (kernels/forces/fluid_forces.hpp; with artificial viscosity
+//   also the symmetric sweep of symmetric_fluid_forces.hpp) with the pressure gradient alone, with
 //   Monaghan artificial viscosity (alpha = 0.02, the dam break's) and with artificial plus Morris
 //   laminar viscosity, on the all-fluid lattice (cells one kernel support, 3.9 L0, wide); density
 //   and EOS come from one untimed select_force_evaluation call;
@@ -41,13 +42,18 @@ ForceParameters fluid_parameters(const bool artificial, const bool laminar) {
   return prm;
 }
 
-template <class Viscosity, class S = Real>
+template <class Viscosity, class S = Real, bool symmetric = false>
 void run_fluid_forces(benchmark::State& st, const ForceParameters& prm) {
   Lattice lat = make_lattice(static_cast<int>(st.range(0)));
   const auto materials = make_materials();
   const ForceContext<Space> ctx{lat.cells.view(), materials, make_pair_strength()};
   select_force_evaluation<Exec>(prm)(prm, ctx, lat.state);  // rho and p for the timed pass
-  run_timed(st, [&] { fluid_forces_pass<Viscosity, S>(prm, ctx.cells, materials, lat.state); });
+  run_timed(st, [&] {
+    if constexpr (symmetric)
+      fluid_forces_symmetric_pass<Viscosity, S>(prm, ctx.cells, materials, lat.state);
+    else
+      fluid_forces_pass<Viscosity, S>(prm, ctx.cells, materials, lat.state);
+  });
   set_counters(st, lat.state.size(),
                count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::force_pass),
                lat.cells);
@@ -62,6 +68,10 @@ void fluid_forces_artificial(benchmark::State& st) {
 // The same pass with float pair sums (mixed precision).
 void fluid_forces_artificial_float(benchmark::State& st) {
   run_fluid_forces<ArtificialViscosity, float>(st, fluid_parameters(true, false));
+}
+// The symmetric row sweep of the same pass (the solver's loop on CPU threads).
+void fluid_forces_artificial_symmetric(benchmark::State& st) {
+  run_fluid_forces<ArtificialViscosity, Real, true>(st, fluid_parameters(true, false));
 }
 void fluid_forces_artificial_laminar(benchmark::State& st) {
   run_fluid_forces<ArtificialAndLaminarViscosity<Space>>(st, fluid_parameters(true, true));
@@ -125,6 +135,7 @@ void capillary_all_float(benchmark::State& st) {
 BENCHMARK(fluid_forces_pressure)->Apply(lattice_sizes);
 BENCHMARK(fluid_forces_artificial)->Apply(lattice_sizes);
 BENCHMARK(fluid_forces_artificial_float)->Apply(lattice_sizes);
+BENCHMARK(fluid_forces_artificial_symmetric)->Apply(lattice_sizes);
 BENCHMARK(fluid_forces_artificial_laminar)->Apply(lattice_sizes);
 BENCHMARK(pair_force_spline)->Apply(lattice_sizes);
 BENCHMARK(repulsive_wall)->Apply(lattice_sizes);

@@ -7,6 +7,7 @@
 #include "lattice_setup.hpp"
 #include "eos/material_params.hpp"
 #include "forces/fluid_forces.hpp"
+#include "forces/symmetric_fluid_forces.hpp"
 #include "integration/leapfrog.hpp"
 #include "motion/prescribed_motion.hpp"
 #include "solver/simulation.hpp"
@@ -29,8 +30,8 @@ Viscosity make_viscosity(const ForceParameters& prm, const ParticleState<Space>&
     return {};
 }
 
-// One fluid-force pass (pressure gradient, the viscosity policy, gravity) over the current rho, p,
-// with pair sums in S (float: mixed and float precision).
+// One fluid-force pass by the gather loop (pressure gradient, the viscosity policy, gravity) over
+// the current rho, p, with pair sums in S (float: mixed and float precision).
 template <class Viscosity, class S = Real>
 void fluid_forces_pass(const ForceParameters& prm, const CellListView<Space>& cells,
                        const MaterialTable<Space>& materials, ParticleState<Space>& s) {
@@ -40,6 +41,19 @@ void fluid_forces_pass(const ForceParameters& prm, const CellListView<Space>& ce
                            kernel, make_viscosity<Viscosity>(prm, s), cells, materials, s.x, s.y,
                            s.vx, s.vy, s.rho, s.p, s.mass, s.material, s.kind, s.ax, s.ay,
                            prm.gravity_x, prm.gravity_y, prm.solids_in_sums});
+}
+
+// The same pass by the symmetric row sweep the solver runs on CPU threads (each pair once).
+template <class Viscosity, class S = Real>
+void fluid_forces_symmetric_pass(const ForceParameters& prm, const CellListView<Space>& cells,
+                                 const MaterialTable<Space>& materials, ParticleState<Space>& s) {
+  const GaussianKernel kernel(prm.h);
+  compute_symmetric_fluid_forces<Exec>(
+      SymmetricFluidForces<GaussianKernel, Viscosity, Space, S>{
+          kernel, make_viscosity<Viscosity>(prm, s), cells, materials, s.x, s.y, s.vx, s.vy,
+          s.rho, s.p, s.mass, s.material, s.kind, s.ax, s.ay, prm.gravity_x, prm.gravity_y,
+          prm.solids_in_sums},
+      s.size());
 }
 
 // The leapfrog over the state's current views, undamped, for a step [t, t + dt].

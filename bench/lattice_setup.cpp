@@ -43,7 +43,7 @@ Lattice make_lattice(const int count, const LatticeOptions& options) {
   const Real support = lattice.kernel.support();
   const Real cutoff = options.max_cutoff > 0 ? options.max_cutoff : support;
   lattice.grid = make_cell_grid(Box{0, 0, side * spacing, side * spacing}, cutoff, false, false,
-                                support / cells_per_support);
+                                support / columns_per_support, support / cells_per_support);
 
   ParticleState<Kokkos::HostSpace> host(static_cast<std::size_t>(side) * side);
   // A cellular (Taylor-Green) flow of 1 cm/s and period 16 L0: smooth as a real flow, so that

@@ -10,7 +10,7 @@ namespace capsph {
 // Every particle in range contributes, fluid and solid alike.
 struct AllParticlesContribute {
   template <class IntView>
-  KOKKOS_INLINE_FUNCTION bool operator()(const IntView&, int) const {
+  KOKKOS_FORCEINLINE_FUNCTION bool operator()(const IntView&, int) const {
     return true;
   }
 };

@@ -20,7 +20,7 @@ namespace capsph {
 // vectorises.
 template <class S>
 struct PairState {
-  int j;
+  int i, j;
   S rx, ry, r2;     // r_ij = x_i - x_j
   S vx, vy;         // v_ij = v_i - v_j
   S gx, gy;         // grad_i W_ij
@@ -31,11 +31,13 @@ struct PairState {
 
 struct NoViscosity {
   template <class S>
-  KOKKOS_INLINE_FUNCTION S artificial(const PairState<S>&) const {
+  KOKKOS_FORCEINLINE_FUNCTION S artificial(const PairState<S>&) const {
     return 0;
   }
   template <class S>
-  KOKKOS_INLINE_FUNCTION void laminar(const PairState<S>&, S, S&, S&) const {}
+  KOKKOS_FORCEINLINE_FUNCTION void laminar(const PairState<S>&, S, S&, S&) const {}
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION void laminar_pair(const PairState<S>&, S, S, S&, S&, S&, S&) const {}
 };
 
 // Monaghan: Pi_ij = (-alpha cbar mu_ij + beta mu_ij^2)/rhobar when v_ij.r_ij < 0,
@@ -43,7 +45,7 @@ struct NoViscosity {
 struct ArtificialViscosity {
   Real alpha, beta, h;
   template <class S>
-  KOKKOS_INLINE_FUNCTION S artificial(const PairState<S>& s) const {
+  KOKKOS_FORCEINLINE_FUNCTION S artificial(const PairState<S>& s) const {
     const S vr = s.vx * s.rx + s.vy * s.ry;
     const S mu = S(h) * vr / (s.r2 + S(Real(0.01) * h * h));
     const S cbar = S(0.5) * (s.c_i + s.c_j);
@@ -52,7 +54,9 @@ struct ArtificialViscosity {
     return S(vr < 0) * (-S(alpha) * cbar * mu + S(beta) * mu * mu) / rhobar;
   }
   template <class S>
-  KOKKOS_INLINE_FUNCTION void laminar(const PairState<S>&, S, S&, S&) const {}
+  KOKKOS_FORCEINLINE_FUNCTION void laminar(const PairState<S>&, S, S&, S&) const {}
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION void laminar_pair(const PairState<S>&, S, S, S&, S&, S&, S&) const {}
 };
 
 // Morris et al. 1997, eq. (8). Adds m_j * (...) v_ij to (ax, ay).
@@ -68,22 +72,46 @@ struct LaminarViscosity {
   Real h;
   Kokkos::View<const Real*, MemorySpace> surface_nx, surface_ny, surface_depth;
   template <class S>
-  KOKKOS_INLINE_FUNCTION S artificial(const PairState<S>&) const {
+  KOKKOS_FORCEINLINE_FUNCTION S artificial(const PairState<S>&) const {
     return 0;
   }
+  // (mu_i + mu_j) (r_ij . grad_i W_ij) / (rho_i rho_j (r^2 + 0.01 h^2)): symmetric in i, j.
   template <class S>
-  KOKKOS_INLINE_FUNCTION void laminar(const PairState<S>& s, S mj, S& ax, S& ay) const {
+  KOKKOS_FORCEINLINE_FUNCTION S pair_coefficient(const PairState<S>& s) const {
+    const S rdotg = s.rx * s.gx + s.ry * s.gy;
+    return (s.mu_i + s.mu_j) * rdotg / (s.rho_i * s.rho_j * (s.r2 + S(Real(0.01) * h * h)));
+  }
+  // beta of a particle at separation r from wall particle `wall` (r = x_particle - x_wall);
+  // 1 when `wall` is a fluid particle (depth 0).
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION S beta(const int wall, const S rx, const S ry) const {
+    constexpr S beta_max = S(4);
+    const S depth = S(surface_depth(wall));
+    const S d = rx * S(surface_nx(wall)) + ry * S(surface_ny(wall)) - depth;
+    const S beta_wall = d > depth / (beta_max - 1) ? 1 + depth / d : beta_max;
+    return depth > 0 ? beta_wall : S(1);
+  }
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION void laminar(const PairState<S>& s, S mj, S& ax, S& ay) const {
     const S rdotg = s.rx * s.gx + s.ry * s.gy;
     const S coef = mj * (s.mu_i + s.mu_j) * rdotg /
                    (s.rho_i * s.rho_j * (s.r2 + S(Real(0.01) * h * h)));
     // Wall particles (depth > 0) extrapolate; fluid ones (depth 0) take beta = 1.
-    constexpr S beta_max = S(4);
-    const S depth_j = S(surface_depth(s.j));
-    const S d_i = s.rx * S(surface_nx(s.j)) + s.ry * S(surface_ny(s.j)) - depth_j;
-    const S beta_wall = d_i > depth_j / (beta_max - 1) ? 1 + depth_j / d_i : beta_max;
-    const S beta = depth_j > 0 ? beta_wall : S(1);
-    ax += coef * beta * s.vx;
-    ay += coef * beta * s.vy;
+    const S b = beta(s.j, s.rx, s.ry);
+    ax += coef * b * s.vx;
+    ay += coef * b * s.vy;
+  }
+  // Both sides of a pair at once (the symmetric sweep): i takes beta from j's wall data and
+  // j from i's; v_ji = -v_ij.
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION void laminar_pair(const PairState<S>& s, S mi, S mj, S& aix, S& aiy,
+                                           S& ajx, S& ajy) const {
+    const S coef = pair_coefficient(s);
+    const S to_i = mj * coef * beta(s.j, s.rx, s.ry), to_j = mi * coef * beta(s.i, -s.rx, -s.ry);
+    aix += to_i * s.vx;
+    aiy += to_i * s.vy;
+    ajx -= to_j * s.vx;
+    ajy -= to_j * s.vy;
   }
 };
 
@@ -92,12 +120,17 @@ struct ArtificialAndLaminarViscosity {
   ArtificialViscosity av;
   LaminarViscosity<MemorySpace> lv;
   template <class S>
-  KOKKOS_INLINE_FUNCTION S artificial(const PairState<S>& s) const {
+  KOKKOS_FORCEINLINE_FUNCTION S artificial(const PairState<S>& s) const {
     return av.artificial(s);
   }
   template <class S>
-  KOKKOS_INLINE_FUNCTION void laminar(const PairState<S>& s, S mj, S& ax, S& ay) const {
+  KOKKOS_FORCEINLINE_FUNCTION void laminar(const PairState<S>& s, S mj, S& ax, S& ay) const {
     lv.laminar(s, mj, ax, ay);
+  }
+  template <class S>
+  KOKKOS_FORCEINLINE_FUNCTION void laminar_pair(const PairState<S>& s, S mi, S mj, S& aix, S& aiy,
+                                           S& ajx, S& ajy) const {
+    lv.laminar_pair(s, mi, mj, aix, aiy, ajx, ajy);
   }
 };
 
@@ -136,7 +169,8 @@ struct FluidForces {
           (f.include_solids | (f.kind(j) == static_cast<int>(ParticleKind::fluid)));
       const S gf = f.kernel.gradient_factor_sq(d.r2);
       const MaterialParams& mat_j = f.materials(f.material(j));
-      const PairState<S> s{j,
+      const PairState<S> s{i,
+                           j,
                            d.rx,
                            d.ry,
                            d.r2,

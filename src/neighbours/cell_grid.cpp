@@ -45,14 +45,20 @@ CellGrid make_cell_grid(const Box& domain, Real max_cutoff, bool periodic_x, boo
 
 CellGrid make_cell_grid(const Box& domain, Real max_cutoff, bool periodic_x, bool periodic_y,
                         Real cell_size) {
+  return make_cell_grid(domain, max_cutoff, periodic_x, periodic_y, cell_size, cell_size);
+}
+
+CellGrid make_cell_grid(const Box& domain, Real max_cutoff, bool periodic_x, bool periodic_y,
+                        Real cell_width, Real cell_height) {
   if (!(max_cutoff > 0) || !std::isfinite(max_cutoff))
     throw std::invalid_argument("neighbour search cut-off must be positive and finite");
-  if (!(cell_size > 0) || !(cell_size <= max_cutoff))
-    throw std::invalid_argument("neighbour cell size must be positive and at most the cut-off");
+  for (const Real size : {cell_width, cell_height})
+    if (!(size > 0) || !(size <= max_cutoff))
+      throw std::invalid_argument("neighbour cell size must be positive and at most the cut-off");
   const Real lx = domain.xmax - domain.xmin, ly = domain.ymax - domain.ymin;
   if (!(lx > 0) || !(ly > 0) || !std::isfinite(lx) || !std::isfinite(ly))
     throw std::invalid_argument("domain box is empty or not finite");
-  const double cells = std::ceil(lx / cell_size) * std::ceil(ly / cell_size);
+  const double cells = std::ceil(lx / cell_width) * std::ceil(ly / cell_height);
   if (cells > 2.0e8)
     throw std::invalid_argument("domain holds too many neighbour cells (" + std::to_string(cells) +
                                 "); is the domain or the cut-off in the wrong unit?");
@@ -63,8 +69,8 @@ CellGrid make_cell_grid(const Box& domain, Real max_cutoff, bool periodic_x, boo
   g.length_y = ly;
   g.periodic_x = periodic_x;
   g.periodic_y = periodic_y;
-  divide(lx, cell_size, max_cutoff, periodic_x, "x", g.nx, g.cell_x_size);
-  divide(ly, cell_size, max_cutoff, periodic_y, "y", g.ny, g.cell_y_size);
+  divide(lx, cell_width, max_cutoff, periodic_x, "x", g.nx, g.cell_x_size);
+  divide(ly, cell_height, max_cutoff, periodic_y, "y", g.ny, g.cell_y_size);
   g.cutoff = max_cutoff;
   g.inv_cell_x = 1 / g.cell_x_size;
   g.inv_cell_y = 1 / g.cell_y_size;

@@ -71,6 +71,7 @@ struct CellGrid {
 // Cells per SPH support in the solver's grid: 2 was fastest on the dam break (1 thread, CPU
 // seconds for 0.01 s: 1 cell 2.74 s, 2 cells 2.61 s, 3 cells 2.87 s; docs/performance.md).
 constexpr int cells_per_support = 2;
+constexpr int columns_per_support = 4;
 
 // Builds the grid for a domain box and the largest cut-off in use, with cells of at least
 // cell_size (<= max_cutoff; default: the cut-off). Throws std::invalid_argument with the reason
@@ -78,5 +79,8 @@ constexpr int cells_per_support = 2;
 CellGrid make_cell_grid(const Box& domain, Real max_cutoff, bool periodic_x, bool periodic_y);
 CellGrid make_cell_grid(const Box& domain, Real max_cutoff, bool periodic_x, bool periodic_y,
                         Real cell_size);
+// The same with cells cell_width wide (x) and cell_height high (y).
+CellGrid make_cell_grid(const Box& domain, Real max_cutoff, bool periodic_x, bool periodic_y,
+                        Real cell_width, Real cell_height);
 
 }  // namespace capsph

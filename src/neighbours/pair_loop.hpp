@@ -9,8 +9,10 @@
 // lane summing into its own accumulator. The compiler vectorises the fixed-length block loop
 // (runs are ~20 candidates, too short for its own vectorised loops to start), and the summation
 // order is fixed by the code: lane l of every block, then the lanes in order.
-// Cells may be narrower than the cut-off (the solver uses half the SPH support), which cuts the
-// candidates per particle from 9 c^2 (3x3 cells of the cut-off c) to about 5 c^2.
+// Cells may be smaller than the cut-off (the solver's are half the SPH support high and a
+// quarter wide), which cuts the candidates per particle from 9 c^2 (3x3 cells of the cut-off c)
+// to about 4.5 c^2. for_each_forward_range() is the half of the search the symmetric sweeps use
+// (row_phases.hpp), for_each_lane_giving() their block loop.
 //
 // Runs are positions in the list's cell order. Kernels that read particle k as list position k
 // need the state in cell order (CellList::reorder after build); the solver reorders at every
@@ -51,6 +53,34 @@ KOKKOS_FORCEINLINE_FUNCTION void for_each_lane(const int begin, const int end, c
       visit.term(block + lane < n ? block + lane : n - 1, lane, block + lane < end);
 }
 
+// for_each_lane for the symmetric sweeps (neighbours/row_phases.hpp): after the terms of a
+// block, visit.give(k, lane) hands lane's share of the pair to particle k, for the lanes inside
+// the run only: the lanes past it may belong to a row another thread sweeps. A full block gives
+// in one vector loop; the last, partial block of a run gives lane by lane (GCC 12 does not
+// if-convert a masked store reliably in these loops).
+template <class LaneVisitor>
+KOKKOS_FORCEINLINE_FUNCTION void for_each_lane_giving(const int begin, const int end,
+                                                      const int n, LaneVisitor& visit) {
+  int block = begin;
+  for (; block < end && block + simd_lanes <= n; block += simd_lanes) {
+    CAPSPH_SIMD()
+    for (int lane = 0; lane < simd_lanes; ++lane)
+      visit.term(block + lane, lane, block + lane < end);
+    if (block + simd_lanes <= end) {
+      CAPSPH_SIMD()
+      for (int lane = 0; lane < simd_lanes; ++lane) visit.give(block + lane, lane);
+    } else {
+      for (int lane = 0; block + lane < end; ++lane) visit.give(block + lane, lane);
+    }
+  }
+  for (; block < end; block += simd_lanes)
+    for (int lane = 0; lane < simd_lanes; ++lane) {
+      const int k = block + lane < n ? block + lane : n - 1;
+      visit.term(k, lane, block + lane < end);
+      if (block + lane < end) visit.give(k, lane);
+    }
+}
+
 // Sum of the lane accumulators, in lane order.
 template <class S>
 KOKKOS_FORCEINLINE_FUNCTION S sum_lanes(const S (&lanes)[simd_lanes]) {
@@ -70,6 +100,17 @@ struct LaneWalk {
     shift_x = sx;
     shift_y = sy;
     for_each_lane(begin, end, n, static_cast<Derived&>(*this));
+  }
+};
+
+// The same for a symmetric sweep's visitor, which also provides give(k, lane).
+template <class Derived>
+struct GivingLaneWalk : LaneWalk<Derived> {
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(const int begin, const int end, const Real sx,
+                                              const Real sy) {
+    this->shift_x = sx;
+    this->shift_y = sy;
+    for_each_lane_giving(begin, end, this->n, static_cast<Derived&>(*this));
   }
 };
 
@@ -99,6 +140,68 @@ KOKKOS_INLINE_FUNCTION int clamped_floor(Real t, int lo, int hi) {
 }
 }  // namespace detail
 
+namespace detail {
+// The unwrapped rows [r0, r1] a search of `reach` around yi covers; in a periodic direction
+// they may leave [0, ny) by less than one period.
+struct RowSpan {
+  int r0, r1;
+};
+KOKKOS_INLINE_FUNCTION RowSpan rows_within(const CellGrid& g, const Real yi, const Real reach) {
+  const int row_lo = g.periodic_y ? -g.ny : 0, row_hi = g.periodic_y ? 2 * g.ny - 1 : g.ny - 1;
+  return {clamped_floor((yi - reach - g.y0) * g.inv_cell_y, row_lo, row_hi),
+          clamped_floor((yi + reach - g.y0) * g.inv_cell_y, row_lo, row_hi)};
+}
+
+// Visits the list positions >= first of cells [cell_lo, cell_end), if any.
+template <class MemorySpace, class RangeVisitor>
+KOKKOS_FORCEINLINE_FUNCTION void visit_cells(const CellListView<MemorySpace>& cells,
+                                             const int cell_lo, const int cell_end,
+                                             const int first, const Real shift_x,
+                                             const Real shift_y, RangeVisitor& visit) {
+  const int begin = cells.cell_begin(cell_lo), end = cells.cell_begin(cell_end);
+  const int from = begin > first ? begin : first;
+  if (from < end) visit(from, end, shift_x, shift_y);
+}
+
+// Visits the runs of unwrapped row r that the circle of `reach` around (xi, yi) can touch,
+// keeping only list positions >= first (first = 0: the whole run).
+template <class MemorySpace, class RangeVisitor>
+KOKKOS_INLINE_FUNCTION void visit_row(const CellListView<MemorySpace>& cells, const int r,
+                                      const Real xi, const Real yi, const Real reach,
+                                      const int first, RangeVisitor& visit) {
+  const CellGrid& g = cells.grid;
+  const int col_lo = g.periodic_x ? -g.nx : 0, col_hi = g.periodic_x ? 2 * g.nx - 1 : g.nx - 1;
+  // Nearest distance from yi to the row's span, and the half-width of the circle there.
+  const Real row_bottom = g.y0 + r * g.cell_y_size, row_top = row_bottom + g.cell_y_size;
+  const Real dy = yi < row_bottom ? row_bottom - yi : (yi > row_top ? yi - row_top : Real(0));
+  const Real half2 = reach * reach - dy * dy;
+  if (half2 < 0) return;
+  const Real half = math::sqrt(half2);
+  int row = r;
+  Real shift_y = 0;
+  if (row < 0) {
+    row += g.ny;
+    shift_y = -g.length_y;
+  } else if (row >= g.ny) {
+    row -= g.ny;
+    shift_y = g.length_y;
+  }
+  const int c0 = clamped_floor((xi - half - g.x0) * g.inv_cell_x, col_lo, col_hi);
+  const int c1 = clamped_floor((xi + half - g.x0) * g.inv_cell_x, col_lo, col_hi);
+  const int start = row * g.nx;
+  // Split the column range where it wraps: at most one wrap, since it is shorter than nx.
+  if (c0 < 0) {
+    visit_cells(cells, start + c0 + g.nx, start + g.nx, first, -g.length_x, shift_y, visit);
+    visit_cells(cells, start, start + c1 + 1, first, Real(0), shift_y, visit);
+  } else if (c1 >= g.nx) {
+    visit_cells(cells, start + c0, start + g.nx, first, Real(0), shift_y, visit);
+    visit_cells(cells, start, start + c1 - g.nx + 1, first, g.length_x, shift_y, visit);
+  } else {
+    visit_cells(cells, start + c0, start + c1 + 1, first, Real(0), shift_y, visit);
+  }
+}
+}  // namespace detail
+
 // Calls visit(begin, end, shift_x, shift_y) for every run of list positions whose cells can hold
 // particles within `cutoff` (<= grid.cutoff) of (xi, yi). The shifts are to be added to x_j and
 // y_j to get the periodic image next to (xi, yi). Runs may hold particles beyond the cut-off:
@@ -107,45 +210,25 @@ template <class MemorySpace, class RangeVisitor>
 KOKKOS_INLINE_FUNCTION void for_each_candidate_range(const CellListView<MemorySpace>& cells,
                                                      const Real xi, const Real yi,
                                                      const Real cutoff, RangeVisitor& visit) {
-  const CellGrid& g = cells.grid;
   const Real reach = cutoff * (1 + CellGrid::search_margin);
-  // Unwrapped row range; in a periodic direction it may leave [0, ny) by less than one period.
-  const int row_lo = g.periodic_y ? -g.ny : 0, row_hi = g.periodic_y ? 2 * g.ny - 1 : g.ny - 1;
-  const int col_lo = g.periodic_x ? -g.nx : 0, col_hi = g.periodic_x ? 2 * g.nx - 1 : g.nx - 1;
-  const int r0 = detail::clamped_floor((yi - reach - g.y0) * g.inv_cell_y, row_lo, row_hi);
-  const int r1 = detail::clamped_floor((yi + reach - g.y0) * g.inv_cell_y, row_lo, row_hi);
-  for (int r = r0; r <= r1; ++r) {
-    // Nearest distance from yi to the row's span, and the half-width of the circle there.
-    const Real row_bottom = g.y0 + r * g.cell_y_size, row_top = row_bottom + g.cell_y_size;
-    const Real dy = yi < row_bottom ? row_bottom - yi : (yi > row_top ? yi - row_top : Real(0));
-    const Real half2 = reach * reach - dy * dy;
-    if (half2 < 0) continue;
-    const Real half = math::sqrt(half2);
-    int row = r;
-    Real shift_y = 0;
-    if (row < 0) {
-      row += g.ny;
-      shift_y = -g.length_y;
-    } else if (row >= g.ny) {
-      row -= g.ny;
-      shift_y = g.length_y;
-    }
-    const int c0 = detail::clamped_floor((xi - half - g.x0) * g.inv_cell_x, col_lo, col_hi);
-    const int c1 = detail::clamped_floor((xi + half - g.x0) * g.inv_cell_x, col_lo, col_hi);
-    const int first = row * g.nx;
-    // Split the column range where it wraps: at most one wrap, since it is shorter than nx.
-    if (c0 < 0) {
-      visit(cells.cell_begin(first + c0 + g.nx), cells.cell_begin(first + g.nx), -g.length_x,
-            shift_y);
-      visit(cells.cell_begin(first), cells.cell_begin(first + c1 + 1), Real(0), shift_y);
-    } else if (c1 >= g.nx) {
-      visit(cells.cell_begin(first + c0), cells.cell_begin(first + g.nx), Real(0), shift_y);
-      visit(cells.cell_begin(first), cells.cell_begin(first + c1 - g.nx + 1), g.length_x,
-            shift_y);
-    } else {
-      visit(cells.cell_begin(first + c0), cells.cell_begin(first + c1 + 1), Real(0), shift_y);
-    }
-  }
+  const detail::RowSpan rows = detail::rows_within(cells.grid, yi, reach);
+  for (int r = rows.r0; r <= rows.r1; ++r) detail::visit_row(cells, r, xi, yi, reach, 0, visit);
+}
+
+// The half of for_each_candidate_range that comes after list position i, the particle at
+// (xi, yi): its own row past position i and the rows above. Of every pair within the cut-off
+// exactly one particle visits the other this way (the full search is symmetric: each particle
+// of a pair within the cut-off finds the other), so pair terms can be computed once and given
+// to both particles (neighbours/row_phases.hpp says how, without atomics).
+template <class MemorySpace, class RangeVisitor>
+KOKKOS_INLINE_FUNCTION void for_each_forward_range(const CellListView<MemorySpace>& cells,
+                                                   const int i, const Real xi, const Real yi,
+                                                   const Real cutoff, RangeVisitor& visit) {
+  const Real reach = cutoff * (1 + CellGrid::search_margin);
+  const detail::RowSpan rows = detail::rows_within(cells.grid, yi, reach);
+  const int own_row = cells.grid.cell_row(yi);  // the row the list binned i into
+  detail::visit_row(cells, own_row, xi, yi, reach, i + 1, visit);
+  for (int r = own_row + 1; r <= rows.r1; ++r) detail::visit_row(cells, r, xi, yi, reach, 0, visit);
 }
 
 namespace detail {

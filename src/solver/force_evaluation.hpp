@@ -6,21 +6,43 @@
 // pointer called every step, so unused terms cost nothing inside the loops. S is the arithmetic
 // of the pair sums; force_selection_double.cpp and force_selection_float.cpp instantiate one
 // each (force_selection.hpp declares them), so the two compile in parallel.
-#include "density/summation_density.hpp"
+#include "density/symmetric_density.hpp"
 #include "eos/tait.hpp"
 #include "forces/capillary_forces.hpp"
-#include "forces/fluid_forces.hpp"
+#include "forces/symmetric_fluid_forces.hpp"
 #include "solver/force_selection.hpp"
+
+#include <type_traits>
 
 namespace capsph {
 
 // Only fluid particles contribute to density sums.
 struct FluidParticlesContribute {
   template <class IntView>
-  KOKKOS_INLINE_FUNCTION bool operator()(const IntView& kind, int j) const {
+  KOKKOS_FORCEINLINE_FUNCTION bool operator()(const IntView& kind, int j) const {
     return kind(j) == static_cast<int>(ParticleKind::fluid);
   }
 };
+
+// The SPH sums run as symmetric row sweeps (neighbours/row_phases.hpp: each pair evaluated once)
+// on CPU threads, and as gather loops (each particle sums all its neighbours) on a GPU, whose
+// thousands of threads the sweeps' few long work items would leave idle.
+template <class ExecSpace>
+constexpr bool sweeps_symmetric_pairs =
+    std::is_same_v<typename ExecSpace::memory_space, Kokkos::HostSpace>;
+
+template <class ExecSpace, class S, class Kernel, class Contributes>
+void evaluate_density(const Kernel& kernel,
+                      const CellListView<typename ExecSpace::memory_space>& cells,
+                      ParticleState<typename ExecSpace::memory_space>& s) {
+  using Space = typename ExecSpace::memory_space;
+  if constexpr (sweeps_symmetric_pairs<ExecSpace>)
+    compute_symmetric_density<ExecSpace, S, Contributes>(kernel, cells, s);
+  else
+    Kokkos::parallel_for("capsph::density", Kokkos::RangePolicy<ExecSpace>(0, s.size()),
+                         SummationDensity<Kernel, Space, Contributes, S>{
+                             kernel, cells, s.x, s.y, s.mass, s.rho, s.kind, {}});
+}
 
 template <class ExecSpace, class S, class Kernel, class Viscosity>
 void evaluate_density_and_forces(const ForceParameters& prm,
@@ -32,13 +54,9 @@ void evaluate_density_and_forces(const ForceParameters& prm,
   const Kernel kernel(prm.h);
   const Kokkos::RangePolicy<ExecSpace> all(0, s.size());
   if (prm.fluid_only_density)
-    Kokkos::parallel_for("capsph::density", all,
-                         SummationDensity<Kernel, Space, FluidParticlesContribute, S>{
-                             kernel, cells, s.x, s.y, s.mass, s.rho, s.kind, {}});
+    evaluate_density<ExecSpace, S, Kernel, FluidParticlesContribute>(kernel, cells, s);
   else
-    Kokkos::parallel_for("capsph::density", all,
-                         SummationDensity<Kernel, Space, AllParticlesContribute, S>{kernel, cells, s.x, s.y, s.mass, s.rho,
-                                                         s.kind, {}});
+    evaluate_density<ExecSpace, S, Kernel, AllParticlesContribute>(kernel, cells, s);
   Kokkos::parallel_for("capsph::eos", all,
                        TaitPressure<Space>{materials, s.rho, s.material, s.p,
                                            prm.clamp_negative_pressure});
@@ -51,12 +69,18 @@ void evaluate_density_and_forces(const ForceParameters& prm,
     viscosity = ArtificialAndLaminarViscosity<Space>{
         {prm.alpha, prm.beta, prm.h}, {prm.h, s.surface_nx, s.surface_ny, s.surface_depth}};
   }
-  Kokkos::parallel_for(
-      "capsph::fluid_forces", all,
-      FluidForces<Kernel, Viscosity, Space, S>{kernel, viscosity, cells, materials, s.x, s.y, s.vx,
-                                            s.vy, s.rho, s.p, s.mass, s.material, s.kind, s.ax,
-                                            s.ay, prm.gravity_x, prm.gravity_y,
-                                            prm.solids_in_sums});
+  if constexpr (sweeps_symmetric_pairs<ExecSpace>)
+    compute_symmetric_fluid_forces<ExecSpace>(
+        SymmetricFluidForces<Kernel, Viscosity, Space, S>{
+            kernel, viscosity, cells, materials, s.x, s.y, s.vx, s.vy, s.rho, s.p, s.mass,
+            s.material, s.kind, s.ax, s.ay, prm.gravity_x, prm.gravity_y, prm.solids_in_sums},
+        s.size());
+  else
+    Kokkos::parallel_for("capsph::fluid_forces", all,
+                         FluidForces<Kernel, Viscosity, Space, S>{
+                             kernel, viscosity, cells, materials, s.x, s.y, s.vx, s.vy, s.rho,
+                             s.p, s.mass, s.material, s.kind, s.ax, s.ay, prm.gravity_x,
+                             prm.gravity_y, prm.solids_in_sums});
 }
 
 template <class ExecSpace, class S, class Kernel>

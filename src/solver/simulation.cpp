@@ -192,7 +192,7 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   // particle instead of 9 (docs/performance.md); the longer-ranged capillary loops walk more.
   const Real support = smoothing_support_factor(params_.kernel) * params_.h;
   grid_ = make_cell_grid(scene.domain, params_.max_cutoff(), scene.periodic_x, scene.periodic_y,
-                         support / cells_per_support);
+                         support / columns_per_support, support / cells_per_support);
   force_evaluation_ = select_force_evaluation<ExecSpace>(params_);
   capillary_evaluation_ = select_capillary_evaluation<ExecSpace>(params_);
 }

@@ -1,4 +1,5 @@
-// Summation density, rho_i = sum_j m_j W(r_ij, h) (kernels/density/summation_density.hpp),
+// Summation density, rho_i = sum_j m_j W(r_ij, h), by the gather loop
+// (kernels/density/summation_density.hpp) and by the symmetric sweep (symmetric_density.hpp),
 // against an O(N^2) sum and, on a lattice, against the lattice sum of the kernel.
 //
 // Tolerance 1e-13 relative. The cell list adds the same terms m_j W(r_ij) as the brute force in
@@ -7,7 +8,7 @@
 // boundary the separation also differs by the rounding of x_j +- L, ~1e-16 of the domain size,
 // which moves a term by |dW/dr| dr / W <= 2 r dr / h^2 ~ 1e-14 of itself (Gaussian, r < 3h).
 // 1e-13 leaves a margin of ~10 over these bounds.
-#include "density/summation_density.hpp"
+#include "density/symmetric_density.hpp"
 #include "smoothing/smoothing_kernel.hpp"
 #include "support/backends.hpp"
 
@@ -48,19 +49,27 @@ ParticleState<MemorySpace> make_state(const Particles& p) {
   return state;
 }
 
-// rho of every particle, by the cell list on ExecSpace with cells of support / cells_per_support,
-// in the original particle order.
+enum class Loop { gather, symmetric };
+
+// rho of every particle, by the cell list on ExecSpace with cells of support / rows_per_support
+// high and support / columns_per_support wide, in the original particle order.
 template <class ExecSpace, class Kernel>
 std::vector<double> cell_list_density(const Kernel& w, const Particles& p, const Geometry& geo,
-                                      int cells_per_support = 1) {
+                                      int rows_per_support = 1, Loop loop = Loop::gather,
+                                      int columns_per_support = 0) {
   auto state = make_state<typename ExecSpace::memory_space>(p);
+  if (columns_per_support == 0) columns_per_support = rows_per_support;
   const CellGrid grid = make_cell_grid(geo.box, w.support(), geo.periodic_x, geo.periodic_y,
-                                       w.support() / cells_per_support);
+                                       w.support() / columns_per_support,
+                                       w.support() / rows_per_support);
   CellList<ExecSpace> list;
   const CellListReport report = list.build(grid, state);
   EXPECT_EQ(report.outside_count, 0);
   list.reorder(state);  // the density kernel reads the state in cell order
-  compute_summation_density<ExecSpace>(w, list.view(), state);
+  if (loop == Loop::symmetric)
+    compute_symmetric_density<ExecSpace>(w, list.view(), state);
+  else
+    compute_summation_density<ExecSpace>(w, list.view(), state);
   const auto host = create_host_copy(state);  // fences
   std::vector<double> rho(host.size());
   for (std::size_t k = 0; k < host.size(); ++k) rho[host.id(k)] = host.rho(k);
@@ -110,19 +119,24 @@ void check_brute_force(const Kernel& w, double spacing) {
     SCOPED_TRACE(std::string(Kernel::name) + (periodic ? " periodic" : " bounded"));
     const Particles p = jittered_lattice(geo.box, spacing, rng);
     const auto reference = brute_force_density(w, p, geo);
-    for (const int cells_per_support : {1, 2, 3}) {  // cells of the support, half, a third
-      SCOPED_TRACE(std::to_string(cells_per_support) + " cells per support");
-      const auto rho = cell_list_density<ExecSpace>(w, p, geo, cells_per_support);
-      int failures = 0;
-      double worst = 0;
-      for (int i = 0; i < p.size(); ++i) {
-        const double error = std::fabs(rho[i] - reference[i]) / reference[i];
-        worst = std::max(worst, error);
-        if (error > relative_tolerance && ++failures <= 10)
-          ADD_FAILURE() << "particle " << i << ": " << rho[i] << " vs " << reference[i];
-      }
-      EXPECT_EQ(failures, 0) << "worst relative difference " << worst;
-    }
+    // Cells of the support, half, a third; square, and 4 times as many columns as rows (the
+    // solver's shape); by the gather loop and by the symmetric sweep.
+    for (const int rows : {1, 2, 3})
+      for (const int columns : {rows, 4 * rows})
+        for (const Loop loop : {Loop::gather, Loop::symmetric}) {
+          SCOPED_TRACE(std::to_string(rows) + " rows and " + std::to_string(columns) +
+                       " columns per support, " + (loop == Loop::gather ? "gather" : "symmetric"));
+          const auto rho = cell_list_density<ExecSpace>(w, p, geo, rows, loop, columns);
+          int failures = 0;
+          double worst = 0;
+          for (int i = 0; i < p.size(); ++i) {
+            const double error = std::fabs(rho[i] - reference[i]) / reference[i];
+            worst = std::max(worst, error);
+            if (error > relative_tolerance && ++failures <= 10)
+              ADD_FAILURE() << "particle " << i << ": " << rho[i] << " vs " << reference[i];
+          }
+          EXPECT_EQ(failures, 0) << "worst relative difference " << worst;
+        }
   }
 }
 
@@ -144,6 +158,8 @@ TYPED_TEST(SummationDensityTest, BitwiseTheSameAsOnSerial) {
     const Particles p = jittered_lattice(geo.box, spacing, rng);
     EXPECT_EQ(cell_list_density<TypeParam>(w, p, geo),
               cell_list_density<Kokkos::Serial>(w, p, geo));
+    EXPECT_EQ(cell_list_density<TypeParam>(w, p, geo, 2, Loop::symmetric, 8),
+              cell_list_density<Kokkos::Serial>(w, p, geo, 2, Loop::symmetric, 8));
   }
 }
 
@@ -172,18 +188,21 @@ void check_lattice(const Kernel& w, double spacing, int side, double rho0, bool 
       const double rx = a * spacing, ry = b * spacing, r2 = rx * rx + ry * ry;
       if (r2 < w.support() * w.support()) lattice_sum += spacing * spacing * w.value(std::sqrt(r2));
     }
-  const auto rho = cell_list_density<ExecSpace>(w, p, geo);
-  int interior = 0, failures = 0;
-  for (int k = 0; k < p.size(); ++k) {
-    const double margin = std::min({p.x[k], p.y[k], length - p.x[k], length - p.y[k]});
-    if (!periodic && margin <= w.support()) continue;
-    ++interior;
-    const double expected = rho0 * lattice_sum;
-    if (std::fabs(rho[k] - expected) > relative_tolerance * expected && ++failures <= 10)
-      ADD_FAILURE() << "particle " << k << ": " << rho[k] << " vs " << expected;
+  for (const Loop loop : {Loop::gather, Loop::symmetric}) {
+    SCOPED_TRACE(loop == Loop::gather ? "gather" : "symmetric");
+    const auto rho = cell_list_density<ExecSpace>(w, p, geo, 2, loop, 8);
+    int interior = 0, failures = 0;
+    for (int k = 0; k < p.size(); ++k) {
+      const double margin = std::min({p.x[k], p.y[k], length - p.x[k], length - p.y[k]});
+      if (!periodic && margin <= w.support()) continue;
+      ++interior;
+      const double expected = rho0 * lattice_sum;
+      if (std::fabs(rho[k] - expected) > relative_tolerance * expected && ++failures <= 10)
+        ADD_FAILURE() << "particle " << k << ": " << rho[k] << " vs " << expected;
+    }
+    EXPECT_EQ(failures, 0);
+    EXPECT_GT(interior, side * side / 2);
   }
-  EXPECT_EQ(failures, 0);
-  EXPECT_GT(interior, side * side / 2);
   // Sanity: the lattice sum is 1 within the Poisson-summation bound of tests/smoothing
   // (truncation loss plus aliasing; at h = 1.3 L0: 3.9e-4 Gaussian, 1.2e-3 cubic spline,
   // 1.05e-2 Wendland C2).

@@ -1,0 +1,129 @@
+#pragma once
+// The fluid accelerations of fluid_forces.hpp with each pair term computed once and given to
+// both particles (neighbours/row_phases.hpp): half the pair evaluations of the gather loop, the
+// same sums in another order. The pressure and artificial-viscosity term of a pair is
+// P_ij grad_i W_ij; i takes -m_j of it and j takes +m_i (grad_j W_ji = -grad_i W_ij), so total
+// momentum is conserved to the rounding of the products alone.
+#include "forces/fluid_forces.hpp"
+#include "neighbours/row_phases.hpp"
+
+namespace capsph {
+
+// S: the arithmetic of the pair sums (double, or float in mixed and float precision).
+// The state is in the list's cell order.
+template <class Kernel, class Viscosity, class MemorySpace, class S = Real>
+struct SymmetricFluidForces {
+  using RealView = Kokkos::View<Real*, MemorySpace>;
+  using ConstRealView = Kokkos::View<const Real*, MemorySpace>;
+  using ConstIntView = Kokkos::View<const int*, MemorySpace>;
+
+  Kernel kernel;
+  Viscosity viscosity;
+  CellListView<MemorySpace> cells;
+  MaterialTable<MemorySpace> materials;
+  RealView x, y;
+  ConstRealView vx, vy, rho, p, mass;
+  ConstIntView material, kind;
+  RealView ax, ay;
+  Real gravity_x, gravity_y;
+  bool include_solids;  // false with repulsive walls: solids act only through wall forces
+
+  struct Pairs : GivingLaneWalk<Pairs> {
+    const SymmetricFluidForces& f;
+    int i;
+    Real xi, yi, vxi, vyi;
+    S cutoff2, rho_i, p_term_i, c_i, mu_i, m_i;
+    bool i_fluid;
+    S lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
+    S give_x[simd_lanes] = {}, give_y[simd_lanes] = {};  // j's share of the block's pairs
+
+    KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
+      const Separation<S> d = separation<S>(*this, xi, yi, f.x, f.y, j);
+      const bool j_fluid = f.kind(j) == static_cast<int>(ParticleKind::fluid);
+      // & and |, not && and ||: no branches, so the block vectorises. Solids get nothing.
+      const bool in = valid & (d.r2 < cutoff2);
+      const bool to_i = in & i_fluid & (f.include_solids | j_fluid);
+      const bool to_j = in & j_fluid & (f.include_solids | i_fluid);
+      const S gf = f.kernel.gradient_factor_sq(d.r2);
+      const MaterialParams& mat_j = f.materials(f.material(j));
+      const PairState<S> s{i,
+                           j,
+                           d.rx,
+                           d.ry,
+                           d.r2,
+                           S(vxi - f.vx(j)),
+                           S(vyi - f.vy(j)),
+                           d.rx * gf,
+                           d.ry * gf,
+                           rho_i,
+                           S(f.rho(j)),
+                           c_i,
+                           S(mat_j.sound_speed),
+                           mu_i,
+                           S(mat_j.viscosity)};
+      const S mj = S(f.mass(j));
+      const S pij = p_term_i + S(f.p(j)) / (s.rho_j * s.rho_j) + f.viscosity.artificial(s);
+      const S px = pij * s.gx, py = pij * s.gy;
+      S aix = -mj * px, aiy = -mj * py, ajx = m_i * px, ajy = m_i * py;
+      f.viscosity.laminar_pair(s, m_i, mj, aix, aiy, ajx, ajy);
+      lane_ax[lane] += to_i ? aix : S(0);
+      lane_ay[lane] += to_i ? aiy : S(0);
+      // Selected, not multiplied by the mask: a solid without density (fluid-only density sums)
+      // has an infinite pressure term.
+      give_x[lane] = to_j ? ajx : S(0);
+      give_y[lane] = to_j ? ajy : S(0);
+    }
+    KOKKOS_FORCEINLINE_FUNCTION void give(const int j, const int lane) const {
+      f.ax(j) += Real(give_x[lane]);
+      f.ay(j) += Real(give_y[lane]);
+    }
+  };
+
+  // Gravity on fluid particles, zero on solids, before the sweeps.
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    const bool fluid = kind(i) == static_cast<int>(ParticleKind::fluid);
+    ax(i) = fluid ? gravity_x : Real(0);
+    ay(i) = fluid ? gravity_y : Real(0);
+  }
+
+  KOKKOS_INLINE_FUNCTION void row(const int r) const {
+    const int nx = cells.grid.nx, end = cells.cell_begin((r + 1) * nx);
+    const Real support = kernel.support();
+    for (int i = cells.cell_begin(r * nx); i < end; ++i) {
+      const bool i_fluid = kind(i) == static_cast<int>(ParticleKind::fluid);
+      if (!i_fluid && !include_solids) continue;  // its pairs give nothing to anyone
+      const Real rho_i = rho(i);
+      const MaterialParams& mat_i = materials(material(i));
+      Pairs pairs{{static_cast<int>(x.extent(0))},
+                  *this,
+                  i,
+                  x(i),
+                  y(i),
+                  vx(i),
+                  vy(i),
+                  S(support * support),
+                  S(rho_i),
+                  S(p(i) / (rho_i * rho_i)),
+                  S(mat_i.sound_speed),
+                  S(mat_i.viscosity),
+                  S(mass(i)),
+                  i_fluid};
+      for_each_forward_range(cells, i, x(i), y(i), support, pairs);
+      ax(i) += Real(sum_lanes(pairs.lane_ax));
+      ay(i) += Real(sum_lanes(pairs.lane_ay));
+    }
+  }
+};
+
+// One fluid-force evaluation by the symmetric sweep: gravity, then the pair terms.
+template <class ExecSpace, class Kernel, class Viscosity, class S>
+void compute_symmetric_fluid_forces(
+    const SymmetricFluidForces<Kernel, Viscosity, typename ExecSpace::memory_space, S>& forces,
+    const std::size_t n) {
+  Kokkos::parallel_for("capsph::fluid_forces_start", Kokkos::RangePolicy<ExecSpace>(0, n),
+                       forces);
+  sweep_rows_in_phases<ExecSpace>("capsph::fluid_forces", forces.cells.grid,
+                                  forces.kernel.support(), forces);
+}
+
+}  // namespace capsph
