@@ -45,13 +45,16 @@ void dam_break_step_in(benchmark::State& st, const std::string& precision) {
   run_timed(st, [&] { sim.step(); });
 
   // Pair evaluations of a step: one density pass (every i, i = j included) and one force pass
-  // (fluid i), counted on a copy of the final state with a cell list of the solver's grid,
-  // reordered once so that it holds the reorder scratch the solver's list holds (bytes/particle).
+  // (fluid i), counted on a copy of the final state with a cell list of the solver's grid
+  // (simulation.cpp: cells half a support high, a quarter wide), reordered once so that it holds
+  // the reorder scratch the solver's list holds (bytes/particle).
   const Real support = smoothing_support_factor(scene.kernel) * scene.smoothing_length();
   ParticleState<Space> state;
   deep_copy_state(state, sim.state());
   CellList<Exec> cells;
-  cells.build(make_cell_grid(scene.domain, support, scene.periodic_x, scene.periodic_y), state);
+  cells.build(make_cell_grid(scene.domain, support, scene.periodic_x, scene.periodic_y,
+                             support / columns_per_support, support / cells_per_support),
+              state);
   cells.reorder(state);
   const long long pairs = count_pairs(cells, state, support, PairPass::density_pass) +
                           count_pairs(cells, state, support, PairPass::force_pass);

@@ -49,10 +49,10 @@ void fluid_forces_symmetric_pass(const ForceParameters& prm, const CellListView<
                                  const MaterialTable<Space>& materials, ParticleState<Space>& s) {
   const GaussianKernel kernel(prm.h);
   compute_symmetric_fluid_forces<Exec>(
-      SymmetricFluidForces<GaussianKernel, Viscosity, Space, S>{
+      SymmetricFluidForces<GaussianKernel, Viscosity, Space, S>{{
           kernel, make_viscosity<Viscosity>(prm, s), cells, materials, s.x, s.y, s.vx, s.vy,
           s.rho, s.p, s.mass, s.material, s.kind, s.ax, s.ay, prm.gravity_x, prm.gravity_y,
-          prm.solids_in_sums},
+          prm.solids_in_sums}},
       s.size());
 }
 

@@ -9,19 +9,11 @@ namespace capsph {
 
 // S: the arithmetic of the pair sums (double, or float in mixed and float precision).
 // The state is in the list's cell order; row(r) needs the rho of rows r .. r + rows_ahead
-// holding what earlier phases gave them (SymmetricDensity::start sets the self terms).
+// holding what earlier phases gave them (operator() sets the self terms first).
+// The members are those of the gather functor, SummationDensity.
 template <class Kernel, class MemorySpace, class Contributes = AllParticlesContribute,
           class S = Real>
-struct SymmetricDensity {
-  using RealView = Kokkos::View<Real*, MemorySpace>;
-  using IntView = Kokkos::View<int*, MemorySpace>;
-
-  Kernel kernel;
-  CellListView<MemorySpace> cells;
-  RealView x, y, mass, rho;
-  IntView kind;
-  Contributes contributes;
-
+struct SymmetricDensity : SummationDensity<Kernel, MemorySpace, Contributes, S> {
   struct Pairs : GivingLaneWalk<Pairs> {
     const SymmetricDensity& f;
     Real xi, yi;
@@ -43,17 +35,19 @@ struct SymmetricDensity {
 
   // The self term m_i W(0) of every contributing particle, before the sweeps.
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
-    rho(i) = contributes(kind, i) ? Real(S(mass(i)) * kernel.value_sq(S(0))) : Real(0);
+    const SymmetricDensity& f = *this;
+    f.rho(i) = f.contributes(f.kind, i) ? Real(S(f.mass(i)) * f.kernel.value_sq(S(0))) : Real(0);
   }
 
   KOKKOS_INLINE_FUNCTION void row(const int r) const {
-    const int nx = cells.grid.nx, end = cells.cell_begin((r + 1) * nx);
-    const Real support = kernel.support();
-    for (int i = cells.cell_begin(r * nx); i < end; ++i) {
-      Pairs pairs{{static_cast<int>(x.extent(0))}, *this, x(i), y(i),
-                  contributes(kind, i) ? S(mass(i)) : S(0)};
-      for_each_forward_range(cells, i, x(i), y(i), support, pairs);
-      rho(i) += Real(sum_lanes(pairs.lane_sum));
+    const SymmetricDensity& f = *this;
+    const int nx = f.cells.grid.nx, end = f.cells.cell_begin((r + 1) * nx);
+    const Real support = f.kernel.support();
+    for (int i = f.cells.cell_begin(r * nx); i < end; ++i) {
+      Pairs pairs{{static_cast<int>(f.x.extent(0))}, f, f.x(i), f.y(i),
+                  f.contributes(f.kind, i) ? S(f.mass(i)) : S(0)};
+      for_each_forward_range(f.cells, i, f.x(i), f.y(i), support, pairs);
+      f.rho(i) += Real(sum_lanes(pairs.lane_sum));
     }
   }
 };
@@ -66,7 +60,7 @@ void compute_symmetric_density(const Kernel& kernel,
                                const CellListView<typename ExecSpace::memory_space>& cells,
                                State& state) {
   using Functor = SymmetricDensity<Kernel, typename ExecSpace::memory_space, Contributes, S>;
-  const Functor density{kernel, cells, state.x, state.y, state.mass, state.rho, state.kind, {}};
+  const Functor density{{kernel, cells, state.x, state.y, state.mass, state.rho, state.kind, {}}};
   Kokkos::parallel_for("capsph::density_self", Kokkos::RangePolicy<ExecSpace>(0, state.size()),
                        density);
   sweep_rows_in_phases<ExecSpace>("capsph::density", cells.grid, kernel.support(), density);

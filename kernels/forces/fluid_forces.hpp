@@ -47,11 +47,13 @@ struct ArtificialViscosity {
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION S artificial(const PairState<S>& s) const {
     const S vr = s.vx * s.rx + s.vy * s.ry;
-    const S mu = S(h) * vr / (s.r2 + S(Real(0.01) * h * h));
+    // mu = hv/d: (-alpha cbar mu + beta mu^2)/rhobar = hv (beta hv - alpha cbar d)/(d^2 rhobar),
+    // one division instead of two.
+    const S hv = S(h) * vr, d = s.r2 + S(Real(0.01) * h * h);
     const S cbar = S(0.5) * (s.c_i + s.c_j);
     const S rhobar = S(0.5) * (s.rho_i + s.rho_j);
     // Multiplied by the approach test rather than selected: GCC 12 does not vectorise the select.
-    return S(vr < 0) * (-S(alpha) * cbar * mu + S(beta) * mu * mu) / rhobar;
+    return S(vr < 0) * hv * (S(beta) * hv - S(alpha) * cbar * d) / (d * d * rhobar);
   }
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION void laminar(const PairState<S>&, S, S&, S&) const {}
@@ -152,6 +154,35 @@ struct FluidForces {
   Real gravity_x, gravity_y;
   bool include_solids;  // false with repulsive walls: solids act only through wall forces
 
+  // What a pair loop's walker w (with i, vxi, vyi, rho_i, c_i, mu_i of its particle) and
+  // candidate j at separation d give a viscosity policy.
+  template <class Walk>
+  KOKKOS_FORCEINLINE_FUNCTION PairState<S> pair_state(const Walk& w, const int j,
+                                                      const Separation<S>& d) const {
+    const S gf = kernel.gradient_factor_sq(d.r2);
+    const MaterialParams& mat_j = materials(material(j));
+    return {w.i,
+            j,
+            d.rx,
+            d.ry,
+            d.r2,
+            S(w.vxi - vx(j)),
+            S(w.vyi - vy(j)),
+            d.rx * gf,
+            d.ry * gf,
+            w.rho_i,
+            S(rho(j)),
+            w.c_i,
+            S(mat_j.sound_speed),
+            w.mu_i,
+            S(mat_j.viscosity)};
+  }
+  // P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij (w.p_term_i: P_i/rho_i^2).
+  template <class Walk>
+  KOKKOS_FORCEINLINE_FUNCTION S pressure_term(const Walk& w, const PairState<S>& s) const {
+    return w.p_term_i + S(p(s.j)) / (s.rho_j * s.rho_j) + viscosity.artificial(s);
+  }
+
   // Sums the candidate runs, one accumulator pair per vector lane (pair_loop.hpp); the state is
   // in the list's cell order.
   struct Sum : LaneWalk<Sum> {
@@ -167,25 +198,9 @@ struct FluidForces {
       const bool counts =
           valid & (d.r2 < cutoff2) & (j != i) &
           (f.include_solids | (f.kind(j) == static_cast<int>(ParticleKind::fluid)));
-      const S gf = f.kernel.gradient_factor_sq(d.r2);
-      const MaterialParams& mat_j = f.materials(f.material(j));
-      const PairState<S> s{i,
-                           j,
-                           d.rx,
-                           d.ry,
-                           d.r2,
-                           S(vxi - f.vx(j)),
-                           S(vyi - f.vy(j)),
-                           d.rx * gf,
-                           d.ry * gf,
-                           rho_i,
-                           S(f.rho(j)),
-                           c_i,
-                           S(mat_j.sound_speed),
-                           mu_i,
-                           S(mat_j.viscosity)};
+      const PairState<S> s = f.pair_state(*this, j, d);
       const S mj = S(f.mass(j));
-      const S pij = p_term_i + S(f.p(j)) / (s.rho_j * s.rho_j) + f.viscosity.artificial(s);
+      const S pij = f.pressure_term(*this, s);
       S pair_ax = -mj * pij * s.gx, pair_ay = -mj * pij * s.gy;
       f.viscosity.laminar(s, mj, pair_ax, pair_ay);
       lane_ax[lane] += counts ? pair_ax : S(0);

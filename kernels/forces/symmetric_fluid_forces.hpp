@@ -11,23 +11,9 @@ namespace capsph {
 
 // S: the arithmetic of the pair sums (double, or float in mixed and float precision).
 // The state is in the list's cell order.
+// The members are those of the gather functor, FluidForces.
 template <class Kernel, class Viscosity, class MemorySpace, class S = Real>
-struct SymmetricFluidForces {
-  using RealView = Kokkos::View<Real*, MemorySpace>;
-  using ConstRealView = Kokkos::View<const Real*, MemorySpace>;
-  using ConstIntView = Kokkos::View<const int*, MemorySpace>;
-
-  Kernel kernel;
-  Viscosity viscosity;
-  CellListView<MemorySpace> cells;
-  MaterialTable<MemorySpace> materials;
-  RealView x, y;
-  ConstRealView vx, vy, rho, p, mass;
-  ConstIntView material, kind;
-  RealView ax, ay;
-  Real gravity_x, gravity_y;
-  bool include_solids;  // false with repulsive walls: solids act only through wall forces
-
+struct SymmetricFluidForces : FluidForces<Kernel, Viscosity, MemorySpace, S> {
   struct Pairs : GivingLaneWalk<Pairs> {
     const SymmetricFluidForces& f;
     int i;
@@ -44,25 +30,9 @@ struct SymmetricFluidForces {
       const bool in = valid & (d.r2 < cutoff2);
       const bool to_i = in & i_fluid & (f.include_solids | j_fluid);
       const bool to_j = in & j_fluid & (f.include_solids | i_fluid);
-      const S gf = f.kernel.gradient_factor_sq(d.r2);
-      const MaterialParams& mat_j = f.materials(f.material(j));
-      const PairState<S> s{i,
-                           j,
-                           d.rx,
-                           d.ry,
-                           d.r2,
-                           S(vxi - f.vx(j)),
-                           S(vyi - f.vy(j)),
-                           d.rx * gf,
-                           d.ry * gf,
-                           rho_i,
-                           S(f.rho(j)),
-                           c_i,
-                           S(mat_j.sound_speed),
-                           mu_i,
-                           S(mat_j.viscosity)};
+      const PairState<S> s = f.pair_state(*this, j, d);
       const S mj = S(f.mass(j));
-      const S pij = p_term_i + S(f.p(j)) / (s.rho_j * s.rho_j) + f.viscosity.artificial(s);
+      const S pij = f.pressure_term(*this, s);
       const S px = pij * s.gx, py = pij * s.gy;
       S aix = -mj * px, aiy = -mj * py, ajx = m_i * px, ajy = m_i * py;
       f.viscosity.laminar_pair(s, m_i, mj, aix, aiy, ajx, ajy);
@@ -81,36 +51,38 @@ struct SymmetricFluidForces {
 
   // Gravity on fluid particles, zero on solids, before the sweeps.
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
-    const bool fluid = kind(i) == static_cast<int>(ParticleKind::fluid);
-    ax(i) = fluid ? gravity_x : Real(0);
-    ay(i) = fluid ? gravity_y : Real(0);
+    const SymmetricFluidForces& f = *this;
+    const bool fluid = f.kind(i) == static_cast<int>(ParticleKind::fluid);
+    f.ax(i) = fluid ? f.gravity_x : Real(0);
+    f.ay(i) = fluid ? f.gravity_y : Real(0);
   }
 
   KOKKOS_INLINE_FUNCTION void row(const int r) const {
-    const int nx = cells.grid.nx, end = cells.cell_begin((r + 1) * nx);
-    const Real support = kernel.support();
-    for (int i = cells.cell_begin(r * nx); i < end; ++i) {
-      const bool i_fluid = kind(i) == static_cast<int>(ParticleKind::fluid);
-      if (!i_fluid && !include_solids) continue;  // its pairs give nothing to anyone
-      const Real rho_i = rho(i);
-      const MaterialParams& mat_i = materials(material(i));
-      Pairs pairs{{static_cast<int>(x.extent(0))},
-                  *this,
+    const SymmetricFluidForces& f = *this;
+    const int nx = f.cells.grid.nx, end = f.cells.cell_begin((r + 1) * nx);
+    const Real support = f.kernel.support();
+    for (int i = f.cells.cell_begin(r * nx); i < end; ++i) {
+      const bool i_fluid = f.kind(i) == static_cast<int>(ParticleKind::fluid);
+      if (!i_fluid && !f.include_solids) continue;  // its pairs give nothing to anyone
+      const Real rho_i = f.rho(i);
+      const MaterialParams& mat_i = f.materials(f.material(i));
+      Pairs pairs{{static_cast<int>(f.x.extent(0))},
+                  f,
                   i,
-                  x(i),
-                  y(i),
-                  vx(i),
-                  vy(i),
+                  f.x(i),
+                  f.y(i),
+                  f.vx(i),
+                  f.vy(i),
                   S(support * support),
                   S(rho_i),
-                  S(p(i) / (rho_i * rho_i)),
+                  S(f.p(i) / (rho_i * rho_i)),
                   S(mat_i.sound_speed),
                   S(mat_i.viscosity),
-                  S(mass(i)),
+                  S(f.mass(i)),
                   i_fluid};
-      for_each_forward_range(cells, i, x(i), y(i), support, pairs);
-      ax(i) += Real(sum_lanes(pairs.lane_ax));
-      ay(i) += Real(sum_lanes(pairs.lane_ay));
+      for_each_forward_range(f.cells, i, f.x(i), f.y(i), support, pairs);
+      f.ax(i) += Real(sum_lanes(pairs.lane_ax));
+      f.ay(i) += Real(sum_lanes(pairs.lane_ay));
     }
   }
 };

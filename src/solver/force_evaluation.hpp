@@ -71,9 +71,9 @@ void evaluate_density_and_forces(const ForceParameters& prm,
   }
   if constexpr (sweeps_symmetric_pairs<ExecSpace>)
     compute_symmetric_fluid_forces<ExecSpace>(
-        SymmetricFluidForces<Kernel, Viscosity, Space, S>{
+        SymmetricFluidForces<Kernel, Viscosity, Space, S>{{
             kernel, viscosity, cells, materials, s.x, s.y, s.vx, s.vy, s.rho, s.p, s.mass,
-            s.material, s.kind, s.ax, s.ay, prm.gravity_x, prm.gravity_y, prm.solids_in_sums},
+            s.material, s.kind, s.ax, s.ay, prm.gravity_x, prm.gravity_y, prm.solids_in_sums}},
         s.size());
   else
     Kokkos::parallel_for("capsph::fluid_forces", all,

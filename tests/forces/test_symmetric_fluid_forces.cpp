@@ -111,9 +111,9 @@ Accelerations accelerations(const Configuration& c, const bool include_solids,
   const MaterialTable<Space> materials = two_materials();
   if (symmetric) {
     compute_symmetric_fluid_forces<ExecSpace>(
-        SymmetricFluidForces<GaussianKernel, Viscosity, Space, S>{
+        SymmetricFluidForces<GaussianKernel, Viscosity, Space, S>{{
             kernel, make_viscosity<Viscosity>(h, s), list.view(), materials, s.x, s.y, s.vx, s.vy,
-            s.rho, s.p, s.mass, s.material, s.kind, s.ax, s.ay, 0.5, -9.81, include_solids},
+            s.rho, s.p, s.mass, s.material, s.kind, s.ax, s.ay, 0.5, -9.81, include_solids}},
         s.size());
   } else {
     Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, s.size()),
