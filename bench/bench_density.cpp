@@ -9,35 +9,37 @@ namespace {
 using namespace capsph;
 using namespace capsph::bench;
 
-void summation_density(benchmark::State& st) {
+// Times pass(lattice) on the lattice of st's size and counts the density pass's pairs.
+template <class Pass>
+void run_density(benchmark::State& st, const Pass& pass) {
   Lattice lat = make_lattice(static_cast<int>(st.range(0)));
-  run_timed(st, [&] { compute_summation_density<Exec>(lat.kernel, lat.cells.view(), lat.state); });
+  run_timed(st, [&] { pass(lat); });
   set_counters(st, lat.state.size(),
                count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::density_pass),
                lat.cells);
 }
 
+void summation_density(benchmark::State& st) {
+  run_density(st, [](Lattice& lat) {
+    compute_summation_density<Exec>(lat.kernel, lat.cells.view(), lat.state);
+  });
+}
+
 void summation_density_symmetric(benchmark::State& st) {
-  Lattice lat = make_lattice(static_cast<int>(st.range(0)));
-  run_timed(st, [&] { compute_symmetric_density<Exec>(lat.kernel, lat.cells.view(), lat.state); });
-  set_counters(st, lat.state.size(),
-               count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::density_pass),
-               lat.cells);
+  run_density(st, [](Lattice& lat) {
+    compute_symmetric_density<Exec>(lat.kernel, lat.cells.view(), lat.state);
+  });
 }
 
 // The same pass with float pair sums (mixed and float precision).
 void summation_density_float(benchmark::State& st) {
-  Lattice lat = make_lattice(static_cast<int>(st.range(0)));
   using Density = SummationDensity<GaussianKernel, Space, AllParticlesContribute, float>;
-  const Density density{lat.kernel, lat.cells.view(), lat.state.x,  lat.state.y,
-                        lat.state.mass, lat.state.rho, lat.state.kind, {}};
-  run_timed(st, [&] {
+  run_density(st, [](Lattice& lat) {
+    const Density density{lat.kernel, lat.cells.view(), lat.state.x,  lat.state.y,
+                          lat.state.mass, lat.state.rho, lat.state.kind, {}};
     Kokkos::parallel_for("capsph::density", Kokkos::RangePolicy<Exec>(0, lat.state.size()),
                          density);
   });
-  set_counters(st, lat.state.size(),
-               count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::density_pass),
-               lat.cells);
 }
 
 }  // namespace

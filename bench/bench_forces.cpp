@@ -3,8 +3,8 @@
 // - the fluid-force gather loop (kernels/forces/fluid_forces.hpp; with artificial viscosity
 //   also the symmetric sweep of symmetric_fluid_forces.hpp) with the pressure gradient alone, with
 //   Monaghan artificial viscosity (alpha = 0.02, the dam break's) and with artificial plus Morris
-//   laminar viscosity, on the all-fluid lattice (cells one kernel support, 3.9 L0, wide); density
-//   and EOS come from one untimed select_force_evaluation call;
+//   laminar viscosity, on the all-fluid lattice (the solver's cells: half a support high, a
+//   quarter wide); density and EOS come from one untimed select_force_evaluation call;
 // - the capillary terms (kernels/forces/capillary_forces.hpp) through select_capillary_evaluation:
 //   the spline pair force, the Monaghan-Kajtar wall and the interfacial viscous force alone, and
 //   the three in one loop as a tube scene runs them, with cases/tube_quick.toml's parameters in

@@ -32,7 +32,8 @@ struct Lattice {
 struct LatticeOptions {
   int solid_rows = 0;      // bottom rows made solid (material 1, motion group 0)
   Real max_cutoff = 0;     // largest cut-off of the loops run (0: the kernel support, 3.9 L0);
-                           // cells are half the support, as the solver makes them
+                           // cells as the solver makes them: half the support high, a
+                           // quarter wide
   bool cell_order = true;  // false: creation (row-major) order, the list built for it
 };
 

@@ -95,9 +95,7 @@ struct LaminarViscosity {
   }
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION void laminar(const PairState<S>& s, S mj, S& ax, S& ay) const {
-    const S rdotg = s.rx * s.gx + s.ry * s.gy;
-    const S coef = mj * (s.mu_i + s.mu_j) * rdotg /
-                   (s.rho_i * s.rho_j * (s.r2 + S(Real(0.01) * h * h)));
+    const S coef = mj * pair_coefficient(s);
     // Wall particles (depth > 0) extrapolate; fluid ones (depth 0) take beta = 1.
     const S b = beta(s.j, s.rx, s.ry);
     ax += coef * b * s.vx;

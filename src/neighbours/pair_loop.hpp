@@ -138,9 +138,7 @@ KOKKOS_INLINE_FUNCTION int clamped_floor(Real t, int lo, int hi) {
   if (t >= hi) return hi;
   return static_cast<int>(math::floor(t));
 }
-}  // namespace detail
 
-namespace detail {
 // The unwrapped rows [r0, r1] a search of `reach` around yi covers; in a periodic direction
 // they may leave [0, ny) by less than one period.
 struct RowSpan {

@@ -188,8 +188,9 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
     limit_inputs_.surface_tension = estimated_surface_tension(scene);
   limit_inputs_.min_density = min_density;
 
-  // Cells of half the SPH support: the SPH loops then scan about 5 support^2 of candidates per
-  // particle instead of 9 (docs/performance.md); the longer-ranged capillary loops walk more.
+  // Cells half the SPH support high and a quarter wide: the SPH loops then scan about 4.5
+  // support^2 of candidates per particle instead of 9 (cell_grid.hpp, docs/performance.md); the
+  // longer-ranged capillary loops walk more.
   const Real support = smoothing_support_factor(params_.kernel) * params_.h;
   grid_ = make_cell_grid(scene.domain, params_.max_cutoff(), scene.periodic_x, scene.periodic_y,
                          support / columns_per_support, support / cells_per_support);
