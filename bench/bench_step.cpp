@@ -5,7 +5,9 @@
 // so that its 2 w^2 fluid and 30 w + 18 wall particles make about N. The run is started once per
 // size; the timed steps follow each other from t = 0, so the reorder's cost is spread over them as
 // in a run. dam_break_step/mixed and /float: the same in mixed and float precision
-// (discretisation.precision, core/precision.hpp).
+// (discretisation.precision, core/precision.hpp). dam_break_step/morris: the configuration of
+// issue 6's target (and of LAMMPS's sph/taitwater/morris): Morris laminar viscosity with water's
+// mu = 1e-3 Pa s and no-slip walls instead of the artificial viscosity, in double.
 #include "lattice_setup.hpp"
 #include "scene/particle_builder.hpp"
 #include "scene/scene_reader.hpp"
@@ -27,20 +29,21 @@ std::string number(const double value) {
   return text;
 }
 
-Scene dam_break_scene(const int count, const std::string& precision) {
+Scene dam_break_scene(const int count, const std::string& precision,
+                      std::vector<std::string> physics = {}) {
   // 2 w^2 + 30 w + 18 = N: the column (w x 2w), the tank's bottom (3 (4w + 6)) and its sides
   // (2 x 3 x 3w).
   const double w = std::round((-30 + std::sqrt(900 + 8.0 * (count - 18))) / 4);
   const double spacing = 1 / w, margin = 3 * spacing;  // the case's domain: 3 L0 around the tank
-  return read_scene(std::string(CAPSPH_CASES_DIR) + "/dam_break.toml",
-                    {"discretisation.spacing=" + number(spacing),
-                     "domain.min=[" + number(-margin) + ", " + number(-margin) + "]",
-                     "domain.max[0]=" + number(4 + margin),
-                     "discretisation.precision=\"" + precision + "\""});
+  std::vector<std::string> overrides = {
+      "discretisation.spacing=" + number(spacing),
+      "domain.min=[" + number(-margin) + ", " + number(-margin) + "]",
+      "domain.max[0]=" + number(4 + margin), "discretisation.precision=\"" + precision + "\""};
+  overrides.insert(overrides.end(), physics.begin(), physics.end());
+  return read_scene(std::string(CAPSPH_CASES_DIR) + "/dam_break.toml", overrides);
 }
 
-void dam_break_step_in(benchmark::State& st, const std::string& precision) {
-  const Scene scene = dam_break_scene(static_cast<int>(st.range(0)), precision);
+void dam_break_step_of(benchmark::State& st, const Scene& scene) {
   Simulation<Exec> sim(scene, build_particles(scene));
   run_timed(st, [&] { sim.step(); });
 
@@ -61,10 +64,29 @@ void dam_break_step_in(benchmark::State& st, const std::string& precision) {
   set_counters(st, state.size(), pairs, cells, "particle-steps/s");
 }
 
+void dam_break_step_in(benchmark::State& st, const std::string& precision) {
+  dam_break_step_of(st, dam_break_scene(static_cast<int>(st.range(0)), precision));
+}
+
 void dam_break_step(benchmark::State& st) { dam_break_step_in(st, "double"); }
+
+// The lattice sizes and the case's own, 23 018 particles (L0 = 0.01 m: issue 6's comparison).
+void dam_break_sizes(benchmark::internal::Benchmark* b) {
+  lattice_sizes(b);
+  b->Arg(23018);
+}
+
+void dam_break_step_morris(benchmark::State& st) {
+  dam_break_step_of(st, dam_break_scene(static_cast<int>(st.range(0)), "double",
+                                        {"physics.artificial_viscosity.alpha=0",
+                                         "physics.laminar_viscosity=true",
+                                         "material.water.viscosity=1e-3",
+                                         "material.wall.viscosity=1e-3"}));
+}
 
 }  // namespace
 
-BENCHMARK(dam_break_step)->Apply(lattice_sizes);
-BENCHMARK_CAPTURE(dam_break_step_in, mixed, std::string("mixed"))->Apply(lattice_sizes);
-BENCHMARK_CAPTURE(dam_break_step_in, float, std::string("float"))->Apply(lattice_sizes);
+BENCHMARK(dam_break_step)->Apply(dam_break_sizes);
+BENCHMARK(dam_break_step_morris)->Apply(dam_break_sizes);
+BENCHMARK_CAPTURE(dam_break_step_in, mixed, std::string("mixed"))->Apply(dam_break_sizes);
+BENCHMARK_CAPTURE(dam_break_step_in, float, std::string("float"))->Apply(dam_break_sizes);

@@ -38,9 +38,10 @@ void fluid_forces_pass(const ForceParameters& prm, const CellListView<Space>& ce
   const GaussianKernel kernel(prm.h);
   Kokkos::parallel_for("capsph::fluid_forces", Kokkos::RangePolicy<Exec>(0, s.size()),
                        FluidForces<GaussianKernel, Viscosity, Space, S>{
-                           kernel, make_viscosity<Viscosity>(prm, s), cells, materials, s.x, s.y,
-                           s.vx, s.vy, s.rho, s.p, s.mass, s.material, s.kind, s.ax, s.ay,
-                           prm.gravity_x, prm.gravity_y, prm.solids_in_sums});
+                           kernel, make_viscosity<Viscosity>(prm, s), cells,
+                           make_partner_data<Exec>(materials, s), s.x, s.y, s.vx, s.vy, s.rho,
+                           s.p, s.mass, s.ax, s.ay, prm.gravity_x, prm.gravity_y,
+                           prm.solids_in_sums});
 }
 
 // The same pass by the symmetric row sweep the solver runs on CPU threads (each pair once).
@@ -50,8 +51,8 @@ void fluid_forces_symmetric_pass(const ForceParameters& prm, const CellListView<
   const GaussianKernel kernel(prm.h);
   compute_symmetric_fluid_forces<Exec>(
       SymmetricFluidForces<GaussianKernel, Viscosity, Space, S>{{
-          kernel, make_viscosity<Viscosity>(prm, s), cells, materials, s.x, s.y, s.vx, s.vy,
-          s.rho, s.p, s.mass, s.material, s.kind, s.ax, s.ay, prm.gravity_x, prm.gravity_y,
+          kernel, make_viscosity<Viscosity>(prm, s), cells, make_partner_data<Exec>(materials, s),
+          s.x, s.y, s.vx, s.vy, s.rho, s.p, s.mass, s.ax, s.ay, prm.gravity_x, prm.gravity_y,
           prm.solids_in_sums}},
       s.size());
 }

@@ -1,6 +1,7 @@
 // The benchmarks' shared fixture: lattice, pair counts, counters, the timed loop, the sizes.
 #include "lattice_setup.hpp"
 
+#include "forces/partner_data.hpp"
 #include "neighbours/pair_loop.hpp"
 
 #include <chrono>
@@ -89,6 +90,7 @@ void set_counters(benchmark::State& st, const std::size_t particles, const long 
   // State plus neighbour structures (the reorder scratch included once it exists).
   const double bytes_per_particle =
       static_cast<double>(ParticleState<Space>::bytes_per_particle()) +
+      static_cast<double>(PartnerData<Space>::bytes_per_particle()) +
       cells.bytes_per_particle(particles);
   using benchmark::Counter;
   st.counters["particles"] = Counter(static_cast<double>(particles));

@@ -50,8 +50,8 @@ long long count_pairs(const CellList<Exec>& cells, const ParticleState<Space>& s
                       PairPass pass);
 
 // Counters: "particles"; the rate `rate_name` (particles/s for one pass, particle-steps/s for a
-// step), "pairs/s" (left out when pairs < 0) and "bytes/particle" (the particle state and the
-// neighbour structures).
+// step), "pairs/s" (left out when pairs < 0) and "bytes/particle" (the particle state, the
+// force loops' partner data and the neighbour structures).
 void set_counters(benchmark::State& st, std::size_t particles, long long pairs,
                   const CellList<Exec>& cells, const char* rate_name = "particles/s");
 

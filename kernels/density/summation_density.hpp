@@ -36,7 +36,7 @@ struct SummationDensity {
     S cutoff2;
     S lane_sum[simd_lanes] = {};
 
-    KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
+    KOKKOS_FORCEINLINE_FUNCTION void term(const PairIndex j, const int lane, const bool valid) {
       const Separation<S> d = separation<S>(*this, xi, yi, f.x, f.y, j);
       const S w = S(f.mass(j)) * f.kernel.value_sq(d.r2);
       // & rather than &&: no branch, so the block vectorises.

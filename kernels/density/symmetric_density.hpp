@@ -19,24 +19,35 @@ struct SymmetricDensity : SummationDensity<Kernel, MemorySpace, Contributes, S> 
     Real xi, yi;
     S m_i;  // 0 when i does not contribute: a select on a bool here stops the vectorisation
     S lane_sum[simd_lanes] = {};
-    S w_lane[simd_lanes] = {};  // the block's kernel values
+    S w_lane[simd_lanes] = {};     // the block's kernel values
+    S give_lane[simd_lanes] = {};  // and j's shares, m_i W
 
     // The kernel values alone: with the sums in the same loop GCC 12 does not vectorise it.
     // Kernels are zero at and beyond their support, so only the lanes past the run need a mask.
-    KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool) {
-      w_lane[lane] = f.kernel.value_sq(separation<S>(*this, xi, yi, f.x, f.y, j).r2);
+    KOKKOS_FORCEINLINE_FUNCTION void term(const PairIndex j, const int lane, const bool) {
+      const S w = f.kernel.value_sq(separation<S>(*this, xi, yi, f.x, f.y, j).r2);
+      w_lane[lane] = w;
+      give_lane[lane] = m_i * w;
     }
-    KOKKOS_FORCEINLINE_FUNCTION void give(const int j, const int lane) {
+    KOKKOS_FORCEINLINE_FUNCTION void give(const PairIndex j, const int lane, const bool inside) {
+      // Outside the condition: the reads of what no sweep writes and the address of rho_j, so
+      // that GCC 12 if-converts the rest into masked loads and stores (for_each_lane_giving).
       const S w = w_lane[lane];
-      lane_sum[lane] += f.contributes(f.kind, j) ? S(f.mass(j)) * w : S(0);
-      f.rho(j) += Real(m_i * w);
+      const S from_j = f.contributes(f.kind, j) ? S(f.mass(j)) * w : S(0);
+      Real& rho_j = f.rho(j);
+      if (inside) {
+        lane_sum[lane] += from_j;
+        rho_j += Real(give_lane[lane]);
+      }
     }
   };
+
+  S self_value;  // W(0), evaluated once: an exponential per particle is 1.7 % of a step
 
   // The self term m_i W(0) of every contributing particle, before the sweeps.
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     const SymmetricDensity& f = *this;
-    f.rho(i) = f.contributes(f.kind, i) ? Real(S(f.mass(i)) * f.kernel.value_sq(S(0))) : Real(0);
+    f.rho(i) = f.contributes(f.kind, i) ? Real(S(f.mass(i)) * self_value) : Real(0);
   }
 
   KOKKOS_INLINE_FUNCTION void row(const int r) const {
@@ -60,7 +71,8 @@ void compute_symmetric_density(const Kernel& kernel,
                                const CellListView<typename ExecSpace::memory_space>& cells,
                                State& state) {
   using Functor = SymmetricDensity<Kernel, typename ExecSpace::memory_space, Contributes, S>;
-  const Functor density{{kernel, cells, state.x, state.y, state.mass, state.rho, state.kind, {}}};
+  const Functor density{{kernel, cells, state.x, state.y, state.mass, state.rho, state.kind, {}},
+                        kernel.value_sq(S(0))};
   Kokkos::parallel_for("capsph::density_self", Kokkos::RangePolicy<ExecSpace>(0, state.size()),
                        density);
   sweep_rows_in_phases<ExecSpace>("capsph::density", cells.grid, kernel.support(), density);

@@ -10,7 +10,7 @@
 // it (no branch per pair). Solid particles enter the sums with their summation density,
 // EOS pressure and prescribed velocity (so walls push back), and get no acceleration.
 // Every pair term is antisymmetric bit for bit, so total momentum is conserved to round-off.
-#include "eos/material_params.hpp"
+#include "forces/partner_data.hpp"
 #include "neighbours/pair_loop.hpp"
 
 namespace capsph {
@@ -20,7 +20,7 @@ namespace capsph {
 // vectorises.
 template <class S>
 struct PairState {
-  int i, j;
+  PairIndex i, j;
   S rx, ry, r2;     // r_ij = x_i - x_j
   S vx, vy;         // v_ij = v_i - v_j
   S gx, gy;         // grad_i W_ij
@@ -86,7 +86,7 @@ struct LaminarViscosity {
   // beta of a particle at separation r from wall particle `wall` (r = x_particle - x_wall);
   // 1 when `wall` is a fluid particle (depth 0).
   template <class S>
-  KOKKOS_FORCEINLINE_FUNCTION S beta(const int wall, const S rx, const S ry) const {
+  KOKKOS_FORCEINLINE_FUNCTION S beta(const PairIndex wall, const S rx, const S ry) const {
     constexpr S beta_max = S(4);
     const S depth = S(surface_depth(wall));
     const S d = rx * S(surface_nx(wall)) + ry * S(surface_ny(wall)) - depth;
@@ -139,15 +139,13 @@ template <class Kernel, class Viscosity, class MemorySpace, class S = Real>
 struct FluidForces {
   using RealView = Kokkos::View<Real*, MemorySpace>;
   using ConstRealView = Kokkos::View<const Real*, MemorySpace>;
-  using ConstIntView = Kokkos::View<const int*, MemorySpace>;
 
   Kernel kernel;
   Viscosity viscosity;
   CellListView<MemorySpace> cells;
-  MaterialTable<MemorySpace> materials;
+  PartnerData<MemorySpace> partners;  // sound speed, viscosity, fluid or not
   RealView x, y;
   ConstRealView vx, vy, rho, p, mass;
-  ConstIntView material, kind;
   RealView ax, ay;
   Real gravity_x, gravity_y;
   bool include_solids;  // false with repulsive walls: solids act only through wall forces
@@ -155,10 +153,9 @@ struct FluidForces {
   // What a pair loop's walker w (with i, vxi, vyi, rho_i, c_i, mu_i of its particle) and
   // candidate j at separation d give a viscosity policy.
   template <class Walk>
-  KOKKOS_FORCEINLINE_FUNCTION PairState<S> pair_state(const Walk& w, const int j,
+  KOKKOS_FORCEINLINE_FUNCTION PairState<S> pair_state(const Walk& w, const PairIndex j,
                                                       const Separation<S>& d) const {
     const S gf = kernel.gradient_factor_sq(d.r2);
-    const MaterialParams& mat_j = materials(material(j));
     return {w.i,
             j,
             d.rx,
@@ -171,9 +168,9 @@ struct FluidForces {
             w.rho_i,
             S(rho(j)),
             w.c_i,
-            S(mat_j.sound_speed),
+            S(partners.sound_speed(j)),
             w.mu_i,
-            S(mat_j.viscosity)};
+            S(partners.viscosity(j))};
   }
   // P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij (w.p_term_i: P_i/rho_i^2).
   template <class Walk>
@@ -188,14 +185,15 @@ struct FluidForces {
     int i;
     Real xi, yi, vxi, vyi;
     S cutoff2, rho_i, p_term_i, c_i, mu_i;
+    // Partners count when their fluid flag (1 or 0) exceeds this: -1 with solids in the sums,
+    // 0.5 without. A compare of doubles, not the bool: see SymmetricFluidForces::taking_above.
+    Real solid_flag;
     S lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
 
-    KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
+    KOKKOS_FORCEINLINE_FUNCTION void term(const PairIndex j, const int lane, const bool valid) {
       const Separation<S> d = separation<S>(*this, xi, yi, f.x, f.y, j);
       // & and |, not && and ||: no branches, so the block vectorises.
-      const bool counts =
-          valid & (d.r2 < cutoff2) & (j != i) &
-          (f.include_solids | (f.kind(j) == static_cast<int>(ParticleKind::fluid)));
+      const bool counts = valid & (d.r2 < cutoff2) & (j != i) & (f.partners.fluid(j) > solid_flag);
       const PairState<S> s = f.pair_state(*this, j, d);
       const S mj = S(f.mass(j));
       const S pij = f.pressure_term(*this, s);
@@ -207,13 +205,12 @@ struct FluidForces {
   };
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
-    if (kind(i) != static_cast<int>(ParticleKind::fluid)) {
+    if (partners.fluid(i) == 0) {
       ax(i) = 0;
       ay(i) = 0;
       return;
     }
     const Real rho_i = rho(i);
-    const MaterialParams& mat_i = materials(material(i));
     const Real support = kernel.support();
     Sum sum{{static_cast<int>(x.extent(0))},
             *this,
@@ -225,8 +222,9 @@ struct FluidForces {
             S(support * support),
             S(rho_i),
             S(p(i) / (rho_i * rho_i)),
-            S(mat_i.sound_speed),
-            S(mat_i.viscosity)};
+            S(partners.sound_speed(i)),
+            S(partners.viscosity(i)),
+            include_solids ? Real(-1) : Real(0.5)};
     for_each_candidate_range(cells, x(i), y(i), support, sum);
     ax(i) = sum_lanes(sum.lane_ax) + gravity_x;
     ay(i) = sum_lanes(sum.lane_ay) + gravity_y;

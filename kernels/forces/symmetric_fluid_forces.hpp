@@ -14,22 +14,33 @@ namespace capsph {
 // The members are those of the gather functor, FluidForces.
 template <class Kernel, class Viscosity, class MemorySpace, class S = Real>
 struct SymmetricFluidForces : FluidForces<Kernel, Viscosity, MemorySpace, S> {
+  // The partner fluid flags above which particle i takes its share of a pair: a fluid i takes
+  // from fluid partners (flag 1 > 0.5), and from solid ones (0 > -1) when solids are in the
+  // sums; a solid i takes nothing (no flag exceeds 2).
+  KOKKOS_INLINE_FUNCTION static Real taking_above(const bool i_fluid, const bool include_solids) {
+    return !i_fluid ? Real(2) : (include_solids ? Real(-1) : Real(0.5));
+  }
+
   struct Pairs : GivingLaneWalk<Pairs> {
     const SymmetricFluidForces& f;
     int i;
     Real xi, yi, vxi, vyi;
     S cutoff2, rho_i, p_term_i, c_i, mu_i, m_i;
-    bool i_fluid;
+    // i takes a pair's term when the partner's fluid flag (1 or 0) exceeds this (taking_above).
+    // A per-lane compare of doubles: loop-invariant bools in the block cost GCC 12 some forty
+    // scalar instructions per block to spread into vector masks.
+    Real i_takes_above;
     S lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
     S give_x[simd_lanes] = {}, give_y[simd_lanes] = {};  // j's share of the block's pairs
 
-    KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
+    KOKKOS_FORCEINLINE_FUNCTION void term(const PairIndex j, const int lane, const bool valid) {
       const Separation<S> d = separation<S>(*this, xi, yi, f.x, f.y, j);
-      const bool j_fluid = f.kind(j) == static_cast<int>(ParticleKind::fluid);
-      // & and |, not && and ||: no branches, so the block vectorises. Solids get nothing.
+      const Real j_fluid = f.partners.fluid(j);
+      // & and |, not && and ||: no branches, so the block vectorises. Solids get nothing; row()
+      // skips a solid i when solids are not in the sums, so j's share needs only j to be fluid.
       const bool in = valid & (d.r2 < cutoff2);
-      const bool to_i = in & i_fluid & (f.include_solids | j_fluid);
-      const bool to_j = in & j_fluid & (f.include_solids | i_fluid);
+      const bool to_i = in & (j_fluid > i_takes_above);
+      const bool to_j = in & (j_fluid > Real(0.5));
       const PairState<S> s = f.pair_state(*this, j, d);
       const S mj = S(f.mass(j));
       const S pij = f.pressure_term(*this, s);
@@ -43,16 +54,20 @@ struct SymmetricFluidForces : FluidForces<Kernel, Viscosity, MemorySpace, S> {
       give_x[lane] = to_j ? ajx : S(0);
       give_y[lane] = to_j ? ajy : S(0);
     }
-    KOKKOS_FORCEINLINE_FUNCTION void give(const int j, const int lane) const {
-      f.ax(j) += Real(give_x[lane]);
-      f.ay(j) += Real(give_y[lane]);
+    KOKKOS_FORCEINLINE_FUNCTION void give(const PairIndex j, const int lane,
+                                          const bool inside) const {
+      Real &ax_j = f.ax(j), &ay_j = f.ay(j);  // the addresses unconditionally
+      if (inside) {
+        ax_j += Real(give_x[lane]);
+        ay_j += Real(give_y[lane]);
+      }
     }
   };
 
   // Gravity on fluid particles, zero on solids, before the sweeps.
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     const SymmetricFluidForces& f = *this;
-    const bool fluid = f.kind(i) == static_cast<int>(ParticleKind::fluid);
+    const bool fluid = f.partners.fluid(i) != 0;
     f.ax(i) = fluid ? f.gravity_x : Real(0);
     f.ay(i) = fluid ? f.gravity_y : Real(0);
   }
@@ -62,10 +77,9 @@ struct SymmetricFluidForces : FluidForces<Kernel, Viscosity, MemorySpace, S> {
     const int nx = f.cells.grid.nx, end = f.cells.cell_begin((r + 1) * nx);
     const Real support = f.kernel.support();
     for (int i = f.cells.cell_begin(r * nx); i < end; ++i) {
-      const bool i_fluid = f.kind(i) == static_cast<int>(ParticleKind::fluid);
+      const bool i_fluid = f.partners.fluid(i) != 0;
       if (!i_fluid && !f.include_solids) continue;  // its pairs give nothing to anyone
       const Real rho_i = f.rho(i);
-      const MaterialParams& mat_i = f.materials(f.material(i));
       Pairs pairs{{static_cast<int>(f.x.extent(0))},
                   f,
                   i,
@@ -76,10 +90,10 @@ struct SymmetricFluidForces : FluidForces<Kernel, Viscosity, MemorySpace, S> {
                   S(support * support),
                   S(rho_i),
                   S(f.p(i) / (rho_i * rho_i)),
-                  S(mat_i.sound_speed),
-                  S(mat_i.viscosity),
+                  S(f.partners.sound_speed(i)),
+                  S(f.partners.viscosity(i)),
                   S(f.mass(i)),
-                  i_fluid};
+                  taking_above(i_fluid, f.include_solids)};
       for_each_forward_range(f.cells, i, f.x(i), f.y(i), support, pairs);
       f.ax(i) += Real(sum_lanes(pairs.lane_ax));
       f.ay(i) += Real(sum_lanes(pairs.lane_ay));

@@ -36,6 +36,12 @@ namespace capsph {
 // Candidates per block of for_each_lane: 8 doubles fill an AVX-512 register, two AVX2 ones.
 constexpr int simd_lanes = 8;
 
+// The block loops' candidate and lane index: 64 bits, like the doubles, because GCC sizes a
+// vectorised loop by its narrowest element type. With an int index (or any 32-bit load, see
+// forces/partner_data.hpp) a block would need 16-int vectors, longer than the block, and GCC 12
+// then runs the block's doubles as two 256-bit halves instead of one AVX-512 vector.
+using PairIndex = long;
+
 // Calls visit.term(k, lane, valid) for the list positions [begin, end) in blocks of simd_lanes:
 // k = block + lane, valid = k < end. Positions past `end` are read (and must add nothing) so the
 // block has a fixed length; in the last block of an n-particle array they are clamped to n - 1.
@@ -45,39 +51,44 @@ KOKKOS_FORCEINLINE_FUNCTION void for_each_lane(const int begin, const int end, c
   int block = begin;
   for (; block < end && block + simd_lanes <= n; block += simd_lanes) {
     CAPSPH_SIMD()
-    for (int lane = 0; lane < simd_lanes; ++lane)
+    for (PairIndex lane = 0; lane < simd_lanes; ++lane)
       visit.term(block + lane, lane, block + lane < end);
   }
   for (; block < end; block += simd_lanes)
-    for (int lane = 0; lane < simd_lanes; ++lane)
+    for (PairIndex lane = 0; lane < simd_lanes; ++lane)
       visit.term(block + lane < n ? block + lane : n - 1, lane, block + lane < end);
 }
 
 // for_each_lane for the symmetric sweeps (neighbours/row_phases.hpp): after the terms of a
-// block, visit.give(k, lane) hands lane's share of the pair to particle k, for the lanes inside
-// the run only: the lanes past it may belong to a row another thread sweeps. A full block gives
-// in one vector loop; the last, partial block of a run gives lane by lane (GCC 12 does not
-// if-convert a masked store reliably in these loops).
+// block, visit.give(k, lane, inside) hands lane's share of the pair to particle k when `inside`,
+// i.e. for the lanes inside the run only: the lanes past it may belong to a row another thread
+// sweeps. give() must touch k's sums only under `if (inside)`; the vectoriser turns that into
+// masked loads and stores, which leave the other lanes' memory untouched (GCC never introduces
+// stores a branch did not have: -fno-allow-store-data-races is its default). A full block
+// passes inside = true. Masked, the last block of a run costs one vector loop instead of a
+// lane-by-lane loop with an unpredictable trip count (the dam-break step 4 % faster).
 template <class LaneVisitor>
 KOKKOS_FORCEINLINE_FUNCTION void for_each_lane_giving(const int begin, const int end,
                                                       const int n, LaneVisitor& visit) {
   int block = begin;
   for (; block < end && block + simd_lanes <= n; block += simd_lanes) {
     CAPSPH_SIMD()
-    for (int lane = 0; lane < simd_lanes; ++lane)
+    for (PairIndex lane = 0; lane < simd_lanes; ++lane)
       visit.term(block + lane, lane, block + lane < end);
     if (block + simd_lanes <= end) {
       CAPSPH_SIMD()
-      for (int lane = 0; lane < simd_lanes; ++lane) visit.give(block + lane, lane);
+      for (PairIndex lane = 0; lane < simd_lanes; ++lane) visit.give(block + lane, lane, true);
     } else {
-      for (int lane = 0; block + lane < end; ++lane) visit.give(block + lane, lane);
+      CAPSPH_SIMD()
+      for (PairIndex lane = 0; lane < simd_lanes; ++lane)
+        visit.give(block + lane, lane, block + lane < end);
     }
   }
   for (; block < end; block += simd_lanes)
     for (int lane = 0; lane < simd_lanes; ++lane) {
       const int k = block + lane < n ? block + lane : n - 1;
       visit.term(k, lane, block + lane < end);
-      if (block + lane < end) visit.give(k, lane);
+      if (block + lane < end) visit.give(k, lane, true);
     }
 }
 
@@ -124,7 +135,7 @@ struct Separation {
 template <class S, class Walk, class PositionView>
 KOKKOS_FORCEINLINE_FUNCTION Separation<S> separation(const Walk& walk, const Real xi,
                                                      const Real yi, const PositionView& x,
-                                                     const PositionView& y, const int j) {
+                                                     const PositionView& y, const PairIndex j) {
   const S rx = static_cast<S>(xi - (x(j) + walk.shift_x));
   const S ry = static_cast<S>(yi - (y(j) + walk.shift_y));
   return {rx, ry, rx * rx + ry * ry};

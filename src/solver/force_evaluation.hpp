@@ -69,18 +69,19 @@ void evaluate_density_and_forces(const ForceParameters& prm,
     viscosity = ArtificialAndLaminarViscosity<Space>{
         {prm.alpha, prm.beta, prm.h}, {prm.h, s.surface_nx, s.surface_ny, s.surface_depth}};
   }
+  fill_partner_data<ExecSpace>(ctx.partners, materials, s);
   if constexpr (sweeps_symmetric_pairs<ExecSpace>)
     compute_symmetric_fluid_forces<ExecSpace>(
         SymmetricFluidForces<Kernel, Viscosity, Space, S>{{
-            kernel, viscosity, cells, materials, s.x, s.y, s.vx, s.vy, s.rho, s.p, s.mass,
-            s.material, s.kind, s.ax, s.ay, prm.gravity_x, prm.gravity_y, prm.solids_in_sums}},
+            kernel, viscosity, cells, ctx.partners, s.x, s.y, s.vx, s.vy, s.rho, s.p, s.mass,
+            s.ax, s.ay, prm.gravity_x, prm.gravity_y, prm.solids_in_sums}},
         s.size());
   else
     Kokkos::parallel_for("capsph::fluid_forces", all,
                          FluidForces<Kernel, Viscosity, Space, S>{
-                             kernel, viscosity, cells, materials, s.x, s.y, s.vx, s.vy, s.rho,
-                             s.p, s.mass, s.material, s.kind, s.ax, s.ay, prm.gravity_x,
-                             prm.gravity_y, prm.solids_in_sums});
+                             kernel, viscosity, cells, ctx.partners, s.x, s.y, s.vx, s.vy,
+                             s.rho, s.p, s.mass, s.ax, s.ay, prm.gravity_x, prm.gravity_y,
+                             prm.solids_in_sums});
 }
 
 template <class ExecSpace, class S, class Kernel>

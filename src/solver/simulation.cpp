@@ -147,6 +147,7 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
                                   const ParticleState<Kokkos::HostSpace>& initial, SetUpOnly)
     : scene_(scene), params_(force_parameters(scene)) {
   deep_copy_state(state_, initial);
+  partners_ = allocate_partner_data<memory_space>(state_.size());
 
   // Materials and the limits that depend only on them.
   auto mats = Kokkos::View<MaterialParams*, Kokkos::HostSpace>("materials", scene.materials.size());
@@ -227,7 +228,7 @@ void Simulation<ExecSpace>::measure_max_acceleration() {
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::evaluate_forces() {
-  const ForceContext<memory_space> ctx{cells_.view(), materials_, pair_strength_};
+  const ForceContext<memory_space> ctx{cells_.view(), materials_, pair_strength_, partners_};
   force_evaluation_(params_, ctx, state_);
   if (capillary_evaluation_) capillary_evaluation_(params_, ctx, state_);
   measure_max_acceleration();

@@ -2,6 +2,7 @@
 // A running WCSPH simulation of one scene on one Kokkos backend: owns the particle state, the
 // neighbour search and the clock, and advances the state by kick-drift-kick steps.
 #include "eos/material_params.hpp"
+#include "forces/partner_data.hpp"
 #include "motion/prescribed_motion.hpp"
 #include "neighbours/cell_list.hpp"
 #include "scene/scene.hpp"
@@ -51,6 +52,7 @@ struct ForceContext {
   CellListView<MemorySpace> cells;
   MaterialTable<MemorySpace> materials;
   Kokkos::View<const Real*, MemorySpace> pair_strength;  // num_materials^2
+  PartnerData<MemorySpace> partners;  // scratch, filled by the force evaluation
 };
 
 // What a Simulation holds besides the particles and the scene: enough, with the state in its
@@ -123,6 +125,7 @@ class Simulation {
   Kokkos::View<MaterialParams*, memory_space> materials_;
   Kokkos::View<PrescribedMotion*, memory_space> motions_;
   Kokkos::View<Real*, memory_space> pair_strength_;
+  PartnerData<memory_space> partners_;
   using Evaluation = void (*)(const ForceParameters&, const ForceContext<memory_space>&, State&);
   Evaluation force_evaluation_ = nullptr;
   Evaluation capillary_evaluation_ = nullptr;  // null when the scene has no capillary term

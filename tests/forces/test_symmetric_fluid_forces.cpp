@@ -108,19 +108,19 @@ Accelerations accelerations(const Configuration& c, const bool include_solids,
   CellList<ExecSpace> list;
   EXPECT_EQ(list.build(grid, s).outside_count, 0);
   list.reorder(s);
-  const MaterialTable<Space> materials = two_materials();
+  const auto partners = make_partner_data<ExecSpace>(two_materials(), s);
   if (symmetric) {
     compute_symmetric_fluid_forces<ExecSpace>(
         SymmetricFluidForces<GaussianKernel, Viscosity, Space, S>{{
-            kernel, make_viscosity<Viscosity>(h, s), list.view(), materials, s.x, s.y, s.vx, s.vy,
-            s.rho, s.p, s.mass, s.material, s.kind, s.ax, s.ay, 0.5, -9.81, include_solids}},
+            kernel, make_viscosity<Viscosity>(h, s), list.view(), partners, s.x, s.y, s.vx, s.vy,
+            s.rho, s.p, s.mass, s.ax, s.ay, 0.5, -9.81, include_solids}},
         s.size());
   } else {
     Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, s.size()),
                          FluidForces<GaussianKernel, Viscosity, Space, S>{
-                             kernel, make_viscosity<Viscosity>(h, s), list.view(), materials, s.x,
-                             s.y, s.vx, s.vy, s.rho, s.p, s.mass, s.material, s.kind, s.ax, s.ay,
-                             0.5, -9.81, include_solids});
+                             kernel, make_viscosity<Viscosity>(h, s), list.view(), partners, s.x,
+                             s.y, s.vx, s.vy, s.rho, s.p, s.mass, s.ax, s.ay, 0.5, -9.81,
+                             include_solids});
   }
   const auto host = create_host_copy(s);  // fences
   Accelerations a{std::vector<double>(host.size()), std::vector<double>(host.size())};
