@@ -26,9 +26,14 @@ while [ $# -gt 0 ]; do
 done
 [ -x "$capsph" ] || { echo "run_cases.sh: no capsph program at $capsph (set CAPSPH)" >&2; exit 2; }
 
-# case name, scene file, span override (the simulated time; about 1000 steps each)
+# case name, scene file, span override (the simulated time; about 1000 steps each), then any
+# further overrides: dam_break_morris is issue 6's configuration (Morris viscosity, water's mu,
+# no artificial viscosity), as in bench_step's dam_break_step/morris.
+morris="physics.artificial_viscosity.alpha=0 physics.laminar_viscosity=true"
+morris+=" material.water.viscosity=1e-3 material.wall.viscosity=1e-3"
 cases=(
   "dam_break cases/dam_break.toml time.end=0.05"
+  "dam_break_morris cases/dam_break.toml time.end=0.05 $morris"
   "tube_quick cases/tube_quick.toml time.end=2e-3"
   "tube_paper cases/tube_paper.toml time.end=5e-4"
 )
@@ -49,12 +54,14 @@ entry_format+='"particle-steps/s": %s, "span": "%s"}'
 entries=()
 for t in $threads; do
   for entry in "${cases[@]}"; do
-    read -r name scene span <<<"$entry"
+    read -r name scene span extra <<<"$entry"
     [ "$smoke" = 1 ] && span=time.max_steps=20
+    sets=(--set "$span")
+    for s in ${extra:-}; do sets+=(--set "$s"); done
     for ((r = 0; r < repeat; ++r)); do
       dir=$scratch/${name}_t${t}_r$r
       (cd "$root" && OMP_NUM_THREADS=$t OMP_PROC_BIND=close OMP_PLACES=cores \
-         "$capsph" run "$scene" --out "$dir" --threads "$t" --quiet --set "$span" \
+         "$capsph" run "$scene" --out "$dir" --threads "$t" --quiet "${sets[@]}" \
          >"$dir.log" 2>&1) || {
         echo "run_cases.sh: capsph run $scene failed:" >&2; cat "$dir.log" >&2; exit 1; }
       record=$dir/run.toml

@@ -36,10 +36,12 @@ namespace capsph {
 // Candidates per block of for_each_lane: 8 doubles fill an AVX-512 register, two AVX2 ones.
 constexpr int simd_lanes = 8;
 
-// The block loops' candidate and lane index: 64 bits, like the doubles, because GCC sizes a
+// The sweeps' candidate and lane index: 64 bits, like the doubles, because GCC sizes a
 // vectorised loop by its narrowest element type. With an int index (or any 32-bit load, see
 // forces/partner_data.hpp) a block would need 16-int vectors, longer than the block, and GCC 12
-// then runs the block's doubles as two 256-bit halves instead of one AVX-512 vector.
+// then runs the block's doubles as two 256-bit halves instead of one AVX-512 vector. The gather
+// loop (for_each_lane) keeps an int index: its CPU user, the capillary loop, reads 32-bit
+// material ids anyway, and 64-bit lane arithmetic there costs 20 % (measured on the tube).
 using PairIndex = long;
 
 // Calls visit.term(k, lane, valid) for the list positions [begin, end) in blocks of simd_lanes:
@@ -51,11 +53,11 @@ KOKKOS_FORCEINLINE_FUNCTION void for_each_lane(const int begin, const int end, c
   int block = begin;
   for (; block < end && block + simd_lanes <= n; block += simd_lanes) {
     CAPSPH_SIMD()
-    for (PairIndex lane = 0; lane < simd_lanes; ++lane)
+    for (int lane = 0; lane < simd_lanes; ++lane)
       visit.term(block + lane, lane, block + lane < end);
   }
   for (; block < end; block += simd_lanes)
-    for (PairIndex lane = 0; lane < simd_lanes; ++lane)
+    for (int lane = 0; lane < simd_lanes; ++lane)
       visit.term(block + lane < n ? block + lane : n - 1, lane, block + lane < end);
 }
 
