@@ -35,8 +35,8 @@ void summation_density_symmetric(benchmark::State& st) {
 void summation_density_float(benchmark::State& st) {
   using Density = SummationDensity<GaussianKernel, Space, AllParticlesContribute, float>;
   run_density(st, [](Lattice& lat) {
-    const Density density{lat.kernel, lat.cells.view(), lat.state.x,  lat.state.y,
-                          lat.state.mass, lat.state.rho, lat.state.kind, {}};
+    const Density density{lat.kernel,     lat.cells.view(), lat.state.x, lat.state.y,
+                          lat.state.mass, lat.state.rho,    {}};
     Kokkos::parallel_for("capsph::density", Kokkos::RangePolicy<Exec>(0, lat.state.size()),
                          density);
   });

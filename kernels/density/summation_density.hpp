@@ -9,10 +9,7 @@ namespace capsph {
 
 // Every particle in range contributes, fluid and solid alike.
 struct AllParticlesContribute {
-  template <class IntView>
-  KOKKOS_FORCEINLINE_FUNCTION bool operator()(const IntView&, int) const {
-    return true;
-  }
+  KOKKOS_FORCEINLINE_FUNCTION bool operator()(PairIndex) const { return true; }
 };
 
 // S: the arithmetic of the pair sums (double, or float in mixed and float precision).
@@ -20,12 +17,10 @@ template <class Kernel, class MemorySpace, class Contributes = AllParticlesContr
           class S = Real>
 struct SummationDensity {
   using RealView = Kokkos::View<Real*, MemorySpace>;
-  using IntView = Kokkos::View<int*, MemorySpace>;
 
   Kernel kernel;
   CellListView<MemorySpace> cells;
   RealView x, y, mass, rho;
-  IntView kind;
   Contributes contributes;
 
   // Sums the candidate runs, one accumulator per vector lane (pair_loop.hpp); the state is in
@@ -40,7 +35,7 @@ struct SummationDensity {
       const Separation<S> d = separation<S>(*this, xi, yi, f.x, f.y, j);
       const S w = S(f.mass(j)) * f.kernel.value_sq(d.r2);
       // & rather than &&: no branch, so the block vectorises.
-      lane_sum[lane] += (valid & (d.r2 < cutoff2) & f.contributes(f.kind, j)) ? w : S(0);
+      lane_sum[lane] += (valid & (d.r2 < cutoff2) & f.contributes(j)) ? w : S(0);
     }
   };
 
@@ -60,8 +55,7 @@ void compute_summation_density(const Kernel& kernel,
                                State& state) {
   using Functor = SummationDensity<Kernel, typename ExecSpace::memory_space>;
   Kokkos::parallel_for("capsph::density", Kokkos::RangePolicy<ExecSpace>(0, state.size()),
-                       Functor{kernel, cells, state.x, state.y, state.mass, state.rho, state.kind,
-                               {}});
+                       Functor{kernel, cells, state.x, state.y, state.mass, state.rho, {}});
 }
 
 }  // namespace capsph

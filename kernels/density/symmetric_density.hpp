@@ -33,7 +33,10 @@ struct SymmetricDensity : SummationDensity<Kernel, MemorySpace, Contributes, S> 
       // Outside the condition: the reads of what no sweep writes and the address of rho_j, so
       // that GCC 12 if-converts the rest into masked loads and stores (for_each_lane_giving).
       const S w = w_lane[lane];
-      const S from_j = f.contributes(f.kind, j) ? S(f.mass(j)) * w : S(0);
+      // The product before the select: under it, GCC 12 would load mass(j) conditionally and
+      // then fail to vectorise that masked load of the View's data pointer.
+      const S mass_w = S(f.mass(j)) * w;
+      const S from_j = f.contributes(j) ? mass_w : S(0);
       Real& rho_j = f.rho(j);
       if (inside) {
         lane_sum[lane] += from_j;
@@ -47,7 +50,7 @@ struct SymmetricDensity : SummationDensity<Kernel, MemorySpace, Contributes, S> 
   // The self term m_i W(0) of every contributing particle, before the sweeps.
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     const SymmetricDensity& f = *this;
-    f.rho(i) = f.contributes(f.kind, i) ? Real(S(f.mass(i)) * self_value) : Real(0);
+    f.rho(i) = f.contributes(i) ? Real(S(f.mass(i)) * self_value) : Real(0);
   }
 
   KOKKOS_INLINE_FUNCTION void row(const int r) const {
@@ -56,7 +59,7 @@ struct SymmetricDensity : SummationDensity<Kernel, MemorySpace, Contributes, S> 
     const Real support = f.kernel.support();
     for (int i = f.cells.cell_begin(r * nx); i < end; ++i) {
       Pairs pairs{{static_cast<int>(f.x.extent(0))}, f, f.x(i), f.y(i),
-                  f.contributes(f.kind, i) ? S(f.mass(i)) : S(0)};
+                  f.contributes(i) ? S(f.mass(i)) : S(0)};
       for_each_forward_range(f.cells, i, f.x(i), f.y(i), support, pairs);
       f.rho(i) += Real(sum_lanes(pairs.lane_sum));
     }
@@ -69,9 +72,9 @@ template <class ExecSpace, class S = Real, class Contributes = AllParticlesContr
           class Kernel, class State>
 void compute_symmetric_density(const Kernel& kernel,
                                const CellListView<typename ExecSpace::memory_space>& cells,
-                               State& state) {
+                               State& state, const Contributes& contributes = {}) {
   using Functor = SymmetricDensity<Kernel, typename ExecSpace::memory_space, Contributes, S>;
-  const Functor density{{kernel, cells, state.x, state.y, state.mass, state.rho, state.kind, {}},
+  const Functor density{{kernel, cells, state.x, state.y, state.mass, state.rho, contributes},
                         kernel.value_sq(S(0))};
   Kokkos::parallel_for("capsph::density_self", Kokkos::RangePolicy<ExecSpace>(0, state.size()),
                        density);

@@ -1,8 +1,9 @@
 #pragma once
 // What the fluid-force pair loops read of a particle besides its state: its material's sound
-// speed and dynamic viscosity, and whether it is fluid (1) or solid (0). One Real each per
-// particle, in the state's current (cell) order, filled from material, kind and the material
-// table after every reorder.
+// speed and dynamic viscosity, and whether it is fluid (1) or solid (0) (also read by fluid-only
+// density sums). One Real each per particle, in the state's current (cell) order, filled from
+// material, kind and the material table at the start of every force evaluation, after the
+// reorder.
 //
 // Why copies rather than materials(material(j)) and kind(j) in the loop: GCC sizes a vectorised
 // loop by its narrowest element type. One 32-bit load in the 8-candidate block loop asks for

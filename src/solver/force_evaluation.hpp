@@ -16,11 +16,14 @@
 
 namespace capsph {
 
-// Only fluid particles contribute to density sums.
+// Only fluid particles contribute to density sums. Tested on the partner data's fluid flag
+// (1 or 0), not on kind(j): a 32-bit load would keep the sweep's giving loop from vectorising
+// (forces/partner_data.hpp).
+template <class MemorySpace>
 struct FluidParticlesContribute {
-  template <class IntView>
-  KOKKOS_FORCEINLINE_FUNCTION bool operator()(const IntView& kind, int j) const {
-    return kind(j) == static_cast<int>(ParticleKind::fluid);
+  Kokkos::View<const Real*, MemorySpace> fluid;
+  KOKKOS_FORCEINLINE_FUNCTION bool operator()(const PairIndex j) const {
+    return fluid(j) > Real(0.5);
   }
 };
 
@@ -34,14 +37,15 @@ constexpr bool sweeps_symmetric_pairs =
 template <class ExecSpace, class S, class Kernel, class Contributes>
 void evaluate_density(const Kernel& kernel,
                       const CellListView<typename ExecSpace::memory_space>& cells,
-                      ParticleState<typename ExecSpace::memory_space>& s) {
+                      ParticleState<typename ExecSpace::memory_space>& s,
+                      const Contributes& contributes) {
   using Space = typename ExecSpace::memory_space;
   if constexpr (sweeps_symmetric_pairs<ExecSpace>)
-    compute_symmetric_density<ExecSpace, S, Contributes>(kernel, cells, s);
+    compute_symmetric_density<ExecSpace, S>(kernel, cells, s, contributes);
   else
     Kokkos::parallel_for("capsph::density", Kokkos::RangePolicy<ExecSpace>(0, s.size()),
                          SummationDensity<Kernel, Space, Contributes, S>{
-                             kernel, cells, s.x, s.y, s.mass, s.rho, s.kind, {}});
+                             kernel, cells, s.x, s.y, s.mass, s.rho, contributes});
 }
 
 template <class ExecSpace, class S, class Kernel, class Viscosity>
@@ -53,10 +57,12 @@ void evaluate_density_and_forces(const ForceParameters& prm,
   const auto& materials = ctx.materials;
   const Kernel kernel(prm.h);
   const Kokkos::RangePolicy<ExecSpace> all(0, s.size());
+  fill_partner_data<ExecSpace>(ctx.partners, materials, s);
   if (prm.fluid_only_density)
-    evaluate_density<ExecSpace, S, Kernel, FluidParticlesContribute>(kernel, cells, s);
+    evaluate_density<ExecSpace, S>(kernel, cells, s,
+                                   FluidParticlesContribute<Space>{ctx.partners.fluid});
   else
-    evaluate_density<ExecSpace, S, Kernel, AllParticlesContribute>(kernel, cells, s);
+    evaluate_density<ExecSpace, S>(kernel, cells, s, AllParticlesContribute{});
   Kokkos::parallel_for("capsph::eos", all,
                        TaitPressure<Space>{materials, s.rho, s.material, s.p,
                                            prm.clamp_negative_pressure});
@@ -69,7 +75,6 @@ void evaluate_density_and_forces(const ForceParameters& prm,
     viscosity = ArtificialAndLaminarViscosity<Space>{
         {prm.alpha, prm.beta, prm.h}, {prm.h, s.surface_nx, s.surface_ny, s.surface_depth}};
   }
-  fill_partner_data<ExecSpace>(ctx.partners, materials, s);
   if constexpr (sweeps_symmetric_pairs<ExecSpace>)
     compute_symmetric_fluid_forces<ExecSpace>(
         SymmetricFluidForces<Kernel, Viscosity, Space, S>{{
