@@ -5,6 +5,7 @@
 // only for the terms it enables; the functor walks one neighbour stencil with the largest
 // cut-off in use and adds its accelerations to (ax, ay). Solids feel nothing.
 #include "forces/pair_force_shapes.hpp"
+#include "forces/partner_data.hpp"
 #include "neighbours/pair_loop.hpp"
 
 namespace capsph {
@@ -16,13 +17,13 @@ namespace capsph {
 // makes an infinity that the mask would turn into NaN.
 template <class S>
 struct CapillaryPair {
-  int j;
+  LaneIndex<S> j;
   S solid_j;  // 1 if j is a solid particle, else 0 (a number, not a bool: GCC 12 vectorises
               // the loop only when its masks are numbers)
   S rx, ry, r2, r;  // r_ij = x_i - x_j
   S vx, vy;         // v_i - v_j
   S m_i, m_j;
-  int mat_i, mat_j;
+  LaneIndex<S> mat_i, mat_j;
 };
 
 struct NoPairForce {
@@ -40,9 +41,9 @@ struct PairwiseForce {
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return shape.range(); }
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair<S>& p, S& ax, S& ay) const {
-    const S acts = S((p.r < S(shape.range())) & (p.r > 0));
+    const S acts = one_if<S>((p.r < S(shape.range())) & (p.r > 0));
     const S f = acts * S(strength(p.mat_i * num_materials + p.mat_j)) * shape.value(p.r) /
-                ((p.r + S(p.r == 0)) * p.m_i);
+                ((p.r + one_if<S>(p.r == 0)) * p.m_i);
     ax += f * p.rx;
     ay += f * p.ry;
   }
@@ -62,11 +63,11 @@ struct MonaghanKajtarWall {
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair<S>& p, S& ax, S& ay) const {
     const S q = p.r / S(h);
-    const S acts = p.solid_j * S((p.r > 0) & (q < 2));
+    const S acts = p.solid_j * one_if<S>((p.r > 0) & (q < 2));
     const S t = 2 - q, t2 = t * t;
     const S phi = S(1.77 / 32) * (1 + S(2.5) * q + 2 * q * q) * t2 * t2 * t;
     const S f = acts * S(k_over_beta) * phi * 2 * p.m_j /
-                ((p.m_i + p.m_j) * (p.r2 + S(p.r2 == 0)));
+                ((p.m_i + p.m_j) * (p.r2 + one_if<S>(p.r2 == 0)));
     ax += f * p.rx;
     ay += f * p.ry;
   }
@@ -85,7 +86,7 @@ struct InterfacialViscousForce {
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return cut; }
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION void add(const CapillaryPair<S>& p, S& ax, S& ay) const {
-    const S f = p.solid_j * S(p.r <= S(cut)) * (S(-2 * eta) / p.m_i);
+    const S f = p.solid_j * one_if<S>(p.r <= S(cut)) * (S(-2 * eta) / p.m_i);
     ax += f * p.vx;
     ay += f * p.vy;
   }
@@ -98,8 +99,8 @@ struct CapillaryForces {
   Wall wall;
   Interfacial interfacial;
   CellListView<MemorySpace> cells;
+  PartnerData<MemorySpace> partners;  // fluid flag and material id as Reals (partner_data.hpp)
   Kokkos::View<const Real*, MemorySpace> x, y, vx, vy, mass;
-  Kokkos::View<const int*, MemorySpace> material, kind;
   Kokkos::View<Real*, MemorySpace> ax, ay;
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const {
@@ -109,18 +110,19 @@ struct CapillaryForces {
   // Sums the candidate runs, one accumulator pair per vector lane (pair_loop.hpp); the state is
   // in the list's cell order.
   struct Sum : LaneWalk<Sum> {
+    using Index = LaneIndex<S>;  // no 32-bit data in the double loop: one AVX-512 vector
     const CapillaryForces& f;
-    int i;
+    Index i;
     Real xi, yi, vxi, vyi;
     S cutoff2, m_i;
-    int mat_i;
+    Index mat_i;
     S lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
 
-    KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
+    KOKKOS_FORCEINLINE_FUNCTION void term(const Index j, const int lane, const bool valid) {
       const Separation<S> d = separation<S>(*this, xi, yi, f.x, f.y, j);
-      const S counts = S(valid & (d.r2 < cutoff2) & (j != i));
+      const S counts = one_if<S>(valid & (d.r2 < cutoff2) & (j != i));
       const CapillaryPair<S> p{j,
-                               S(f.kind(j) != static_cast<int>(ParticleKind::fluid)),
+                               S(1) - S(f.partners.fluid(j)),
                                d.rx,
                                d.ry,
                                d.r2,
@@ -130,7 +132,7 @@ struct CapillaryForces {
                                m_i,
                                S(f.mass(j)),
                                mat_i,
-                               f.material(j)};
+                               static_cast<Index>(f.partners.material(j))};
       S pair_ax = 0, pair_ay = 0;
       f.pair.add(p, pair_ax, pair_ay);
       f.wall.add(p, pair_ax, pair_ay);
@@ -141,10 +143,10 @@ struct CapillaryForces {
   };
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
-    if (kind(i) != static_cast<int>(ParticleKind::fluid)) return;
+    if (partners.fluid(i) == 0) return;
     const Real c = cutoff();
     Sum sum{{static_cast<int>(x.extent(0))}, *this, i, x(i), y(i), vx(i), vy(i), S(c * c),
-            S(mass(i)), material(i)};
+            S(mass(i)), static_cast<typename Sum::Index>(partners.material(i))};
     for_each_candidate_range(cells, x(i), y(i), c, sum);
     ax(i) += sum_lanes(sum.lane_ax);
     ay(i) += sum_lanes(sum.lane_ay);

@@ -2,6 +2,7 @@
 // Shapes of the pairwise inter-particle force F(r)/s (physics.md section 3); F > 0 repels.
 // Each is a small struct with range() and value(r), chosen at compile time.
 #include "core/kokkos_compat.hpp"
+#include "core/one_if.hpp"
 #include "core/types.hpp"
 
 namespace capsph {
@@ -34,7 +35,7 @@ struct SplinePairForce {
     const S inner = 1 - 6 * q * q + 6 * q * q * q;
     const S t = 1 - q;
     const S outer = 2 * t * t * t;
-    return inner * S(q < S(0.5)) + outer * S((q >= S(0.5)) & (q < 1));
+    return inner * one_if<S>(q < S(0.5)) + outer * one_if<S>((q >= S(0.5)) & (q < 1));
   }
   KOKKOS_INLINE_FUNCTION Real range() const { return h2; }
   // S: the pair loop's arithmetic (double, or float in mixed precision).

@@ -1,15 +1,16 @@
 #pragma once
-// What the fluid-force pair loops read of a particle besides its state: its material's sound
-// speed and dynamic viscosity, and whether it is fluid (1) or solid (0) (also read by fluid-only
-// density sums). One Real each per particle, in the state's current (cell) order, filled from
-// material, kind and the material table at the start of every force evaluation, after the
-// reorder.
+// What the pair loops read of a particle besides its state: its material's sound speed and
+// dynamic viscosity (fluid forces), whether it is fluid (1) or solid (0) (fluid forces,
+// fluid-only density sums, the capillary loop) and its material id as a Real (exact; the
+// capillary loop's strength table). One Real each per particle, in the state's current (cell)
+// order, filled from material, kind and the material table at the start of every force
+// evaluation, after the reorder.
 //
 // Why copies rather than materials(material(j)) and kind(j) in the loop: GCC sizes a vectorised
 // loop by its narrowest element type. One 32-bit load in the 8-candidate block loop asks for
 // vectors of 16 ints, longer than the block, so GCC 12 falls back to 256-bit vectors and every
 // double of the block takes two registers. With 64-bit data only, a block is one AVX-512 vector:
-// the dam-break step runs 12 % faster (docs/performance.md, session 6). The cost is 24 bytes per
+// the dam-break step runs 12 % faster (docs/performance.md, session 6). The cost is 32 bytes per
 // particle and one pass over the particles per force evaluation.
 #include "core/types.hpp"
 #include "eos/material_params.hpp"
@@ -22,16 +23,16 @@ namespace capsph {
 
 template <class MemorySpace>
 struct PartnerData {
-  Kokkos::View<Real*, MemorySpace> sound_speed, viscosity, fluid;
+  Kokkos::View<Real*, MemorySpace> sound_speed, viscosity, fluid, material;
 
-  static constexpr std::size_t bytes_per_particle() { return 3 * sizeof(Real); }
+  static constexpr std::size_t bytes_per_particle() { return 4 * sizeof(Real); }
 };
 
 template <class MemorySpace>
 PartnerData<MemorySpace> allocate_partner_data(const std::size_t n) {
   using View = Kokkos::View<Real*, MemorySpace>;
   return {View("capsph::partner_sound_speed", n), View("capsph::partner_viscosity", n),
-          View("capsph::partner_fluid", n)};
+          View("capsph::partner_fluid", n), View("capsph::partner_material", n)};
 }
 
 template <class MemorySpace>
@@ -44,6 +45,7 @@ struct FillPartnerData {
     out.sound_speed(i) = m.sound_speed;
     out.viscosity(i) = m.viscosity;
     out.fluid(i) = kind(i) == static_cast<int>(ParticleKind::fluid) ? Real(1) : Real(0);
+    out.material(i) = Real(material(i));
   }
 };
 

@@ -20,7 +20,10 @@
 //
 // The visiting order (rows bottom to top, columns left to right, list order inside) depends only
 // on the cell list, so sums over it are the same on every thread count.
+#include "core/one_if.hpp"
 #include "neighbours/cell_list.hpp"
+
+#include <type_traits>
 
 // Vectorise the next loop, with these reductions (e.g. CAPSPH_SIMD(reduction(+ : sum))).
 // The lane order of a vectorised sum is fixed by the compiled code, not by the thread count.
@@ -39,10 +42,16 @@ constexpr int simd_lanes = 8;
 // The sweeps' candidate and lane index: 64 bits, like the doubles, because GCC sizes a
 // vectorised loop by its narrowest element type. With an int index (or any 32-bit load, see
 // forces/partner_data.hpp) a block would need 16-int vectors, longer than the block, and GCC 12
-// then runs the block's doubles as two 256-bit halves instead of one AVX-512 vector. The gather
-// loop (for_each_lane) keeps an int index: its CPU user, the capillary loop, reads 32-bit
-// material ids anyway, and 64-bit lane arithmetic there costs 20 % (measured on the tube).
+// then runs the block's doubles as two 256-bit halves instead of one AVX-512 vector.
 using PairIndex = long;
+
+// The index of a gather loop whose pair arithmetic is S (for_each_lane, through the visitor's
+// Index; int by default): as wide as S, so that with no 32-bit loads a double block is one
+// AVX-512 vector, and a float block, sized by its floats anyway, does not pay for 64-bit lane
+// arithmetic. A 64-bit index in a loop that still loads 32-bit data costs: the capillary loop
+// ran 20 % slower with it while it read int material ids (measured on the tube).
+template <class S>
+using LaneIndex = std::conditional_t<sizeof(S) == 8, PairIndex, int>;
 
 // Calls visit.term(k, lane, valid) for the list positions [begin, end) in blocks of simd_lanes:
 // k = block + lane, valid = k < end. Positions past `end` are read (and must add nothing) so the
@@ -50,14 +59,15 @@ using PairIndex = long;
 template <class LaneVisitor>
 KOKKOS_FORCEINLINE_FUNCTION void for_each_lane(const int begin, const int end, const int n,
                                                LaneVisitor& visit) {
+  using Index = typename LaneVisitor::Index;
   int block = begin;
   for (; block < end && block + simd_lanes <= n; block += simd_lanes) {
     CAPSPH_SIMD()
-    for (int lane = 0; lane < simd_lanes; ++lane)
+    for (Index lane = 0; lane < simd_lanes; ++lane)
       visit.term(block + lane, lane, block + lane < end);
   }
   for (; block < end; block += simd_lanes)
-    for (int lane = 0; lane < simd_lanes; ++lane)
+    for (Index lane = 0; lane < simd_lanes; ++lane)
       visit.term(block + lane < n ? block + lane : n - 1, lane, block + lane < end);
 }
 
@@ -106,6 +116,7 @@ KOKKOS_FORCEINLINE_FUNCTION S sum_lanes(const S (&lanes)[simd_lanes]) {
 // periodic shift (add it to x_k, y_k) from here. n: particles in the state.
 template <class Derived>
 struct LaneWalk {
+  using Index = int;  // for_each_lane's; a visitor may choose LaneIndex<S>
   int n;
   Real shift_x = 0, shift_y = 0;
   KOKKOS_FORCEINLINE_FUNCTION void operator()(const int begin, const int end, const Real sx,

@@ -57,7 +57,6 @@ void evaluate_density_and_forces(const ForceParameters& prm,
   const auto& materials = ctx.materials;
   const Kernel kernel(prm.h);
   const Kokkos::RangePolicy<ExecSpace> all(0, s.size());
-  fill_partner_data<ExecSpace>(ctx.partners, materials, s);
   if (prm.fluid_only_density)
     evaluate_density<ExecSpace, S>(kernel, cells, s,
                                    FluidParticlesContribute<Space>{ctx.partners.fluid});
@@ -123,8 +122,8 @@ void evaluate_capillary(const ForceParameters& prm,
     interfacial = InterfacialViscousForce{prm.interfacial_eta, prm.interfacial_cutoff};
   Kokkos::parallel_for("capsph::capillary_forces", Kokkos::RangePolicy<ExecSpace>(0, s.size()),
                        CapillaryForces<Pair, Wall, Interfacial, Space, S>{
-                           pair, wall, interfacial, ctx.cells, s.x, s.y, s.vx, s.vy, s.mass,
-                           s.material, s.kind, s.ax, s.ay});
+                           pair, wall, interfacial, ctx.cells, ctx.partners, s.x, s.y, s.vx,
+                           s.vy, s.mass, s.ax, s.ay});
 }
 
 template <class ExecSpace, class S, class Pair, class Wall>

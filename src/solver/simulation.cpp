@@ -228,6 +228,7 @@ void Simulation<ExecSpace>::measure_max_acceleration() {
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::evaluate_forces() {
+  fill_partner_data<ExecSpace>(partners_, materials_, state_);  // after every reorder
   const ForceContext<memory_space> ctx{cells_.view(), materials_, pair_strength_, partners_};
   force_evaluation_(params_, ctx, state_);
   if (capillary_evaluation_) capillary_evaluation_(params_, ctx, state_);

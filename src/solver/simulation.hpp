@@ -52,7 +52,7 @@ struct ForceContext {
   CellListView<MemorySpace> cells;
   MaterialTable<MemorySpace> materials;
   Kokkos::View<const Real*, MemorySpace> pair_strength;  // num_materials^2
-  PartnerData<MemorySpace> partners;  // scratch, filled by the force evaluation
+  PartnerData<MemorySpace> partners;  // filled for the state's current order (fill_partner_data)
 };
 
 // What a Simulation holds besides the particles and the scene: enough, with the state in its

@@ -1,7 +1,7 @@
-// The fluid-force loops' partner data (kernels/forces/partner_data.hpp): every particle's
-// sound speed and viscosity must be its material's, bit for bit (they are copies), and its
-// fluid flag 1 for fluid and 0 for solid, also after the state is permuted (the solver refills
-// after every reorder). Exact comparisons: nothing is computed, only copied.
+// The pair loops' partner data (kernels/forces/partner_data.hpp): every particle's sound speed
+// and viscosity must be its material's, bit for bit (they are copies), its fluid flag 1 for
+// fluid and 0 for solid and its material id the id as a Real, also after the state is permuted
+// (the solver refills after every reorder). Exact comparisons: nothing is computed, only copied.
 #include "forces/partner_data.hpp"
 #include "state/permute.hpp"
 #include "support/backends.hpp"
@@ -47,12 +47,14 @@ void expect_copies_of_materials(const PartnerData<Space>& data, const ParticleSt
   const auto c = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), data.sound_speed);
   const auto mu = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), data.viscosity);
   const auto fluid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), data.fluid);
+  const auto material = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), data.material);
   const auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.id);
   for (int k = 0; k < particles; ++k) {
     const int original = id(k);  // material and kind follow from the original position
     EXPECT_EQ(c(k), table(original % 3).sound_speed) << "particle " << original;
     EXPECT_EQ(mu(k), table(original % 3).viscosity) << "particle " << original;
     EXPECT_EQ(fluid(k), original % 4 == 3 ? 0.0 : 1.0) << "particle " << original;
+    EXPECT_EQ(material(k), static_cast<double>(original % 3)) << "particle " << original;
   }
 }
 
