@@ -51,9 +51,9 @@ void run_fluid_forces(benchmark::State& st, const ForceParameters& prm) {
   select_force_evaluation<Exec>(prm)(prm, ctx, lat.state);  // rho and p for the timed pass
   run_timed(st, [&] {
     if constexpr (symmetric)
-      fluid_forces_symmetric_pass<Viscosity, S>(prm, ctx.cells, materials, lat.state);
+      fluid_forces_symmetric_pass<Viscosity, S>(prm, ctx.cells, ctx.partners, lat.state);
     else
-      fluid_forces_pass<Viscosity, S>(prm, ctx.cells, materials, lat.state);
+      fluid_forces_pass<Viscosity, S>(prm, ctx.cells, ctx.partners, lat.state);
   });
   set_counters(st, lat.state.size(),
                count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::force_pass),

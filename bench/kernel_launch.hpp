@@ -34,25 +34,24 @@ Viscosity make_viscosity(const ForceParameters& prm, const ParticleState<Space>&
 // the current rho, p, with pair sums in S (float: mixed and float precision).
 template <class Viscosity, class S = Real>
 void fluid_forces_pass(const ForceParameters& prm, const CellListView<Space>& cells,
-                       const MaterialTable<Space>& materials, ParticleState<Space>& s) {
+                       const PartnerData<Space>& partners, ParticleState<Space>& s) {
   const GaussianKernel kernel(prm.h);
   Kokkos::parallel_for("capsph::fluid_forces", Kokkos::RangePolicy<Exec>(0, s.size()),
                        FluidForces<GaussianKernel, Viscosity, Space, S>{
-                           kernel, make_viscosity<Viscosity>(prm, s), cells,
-                           make_partner_data<Exec>(materials, s), s.x, s.y, s.vx, s.vy, s.rho,
-                           s.p, s.mass, s.ax, s.ay, prm.gravity_x, prm.gravity_y,
-                           prm.solids_in_sums});
+                           kernel, make_viscosity<Viscosity>(prm, s), cells, partners, s.x,
+                           s.y, s.vx, s.vy, s.rho, s.p, s.mass, s.ax, s.ay, prm.gravity_x,
+                           prm.gravity_y, prm.solids_in_sums});
 }
 
 // The same pass by the symmetric row sweep the solver runs on CPU threads (each pair once).
 template <class Viscosity, class S = Real>
 void fluid_forces_symmetric_pass(const ForceParameters& prm, const CellListView<Space>& cells,
-                                 const MaterialTable<Space>& materials, ParticleState<Space>& s) {
+                                 const PartnerData<Space>& partners, ParticleState<Space>& s) {
   const GaussianKernel kernel(prm.h);
   compute_symmetric_fluid_forces<Exec>(
       SymmetricFluidForces<GaussianKernel, Viscosity, Space, S>{{
-          kernel, make_viscosity<Viscosity>(prm, s), cells, make_partner_data<Exec>(materials, s),
-          s.x, s.y, s.vx, s.vy, s.rho, s.p, s.mass, s.ax, s.ay, prm.gravity_x, prm.gravity_y,
+          kernel, make_viscosity<Viscosity>(prm, s), cells, partners, s.x, s.y, s.vx, s.vy,
+          s.rho, s.p, s.mass, s.ax, s.ay, prm.gravity_x, prm.gravity_y,
           prm.solids_in_sums}},
       s.size());
 }

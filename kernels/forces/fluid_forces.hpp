@@ -172,6 +172,14 @@ struct FluidForces {
             w.mu_i,
             S(partners.viscosity(j))};
   }
+  // The partner fluid flags above which particle i takes its share of a pair: a fluid i takes
+  // from fluid partners (flag 1 > 0.5), and from solid ones (0 > -1) when solids are in the
+  // sums; a solid i takes nothing (no flag exceeds 2). A per-lane compare of doubles: loop-
+  // invariant bools in the block cost GCC 12 some forty scalar instructions per block to spread
+  // into vector masks.
+  KOKKOS_INLINE_FUNCTION Real taking_above(const bool i_fluid) const {
+    return !i_fluid ? Real(2) : (include_solids ? Real(-1) : Real(0.5));
+  }
   // P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij (w.p_term_i: P_i/rho_i^2).
   template <class Walk>
   KOKKOS_FORCEINLINE_FUNCTION S pressure_term(const Walk& w, const PairState<S>& s) const {
@@ -185,15 +193,14 @@ struct FluidForces {
     int i;
     Real xi, yi, vxi, vyi;
     S cutoff2, rho_i, p_term_i, c_i, mu_i;
-    // Partners count when their fluid flag (1 or 0) exceeds this: -1 with solids in the sums,
-    // 0.5 without. A compare of doubles, not the bool: see SymmetricFluidForces::taking_above.
-    Real solid_flag;
+    Real i_takes_above;  // taking_above(): partners count when their fluid flag exceeds it
     S lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
 
     KOKKOS_FORCEINLINE_FUNCTION void term(const PairIndex j, const int lane, const bool valid) {
       const Separation<S> d = separation<S>(*this, xi, yi, f.x, f.y, j);
       // & and |, not && and ||: no branches, so the block vectorises.
-      const bool counts = valid & (d.r2 < cutoff2) & (j != i) & (f.partners.fluid(j) > solid_flag);
+      const bool counts =
+          valid & (d.r2 < cutoff2) & (j != i) & (f.partners.fluid(j) > i_takes_above);
       const PairState<S> s = f.pair_state(*this, j, d);
       const S mj = S(f.mass(j));
       const S pij = f.pressure_term(*this, s);
@@ -224,7 +231,7 @@ struct FluidForces {
             S(p(i) / (rho_i * rho_i)),
             S(partners.sound_speed(i)),
             S(partners.viscosity(i)),
-            include_solids ? Real(-1) : Real(0.5)};
+            taking_above(true)};
     for_each_candidate_range(cells, x(i), y(i), support, sum);
     ax(i) = sum_lanes(sum.lane_ax) + gravity_x;
     ay(i) = sum_lanes(sum.lane_ay) + gravity_y;

@@ -14,22 +14,12 @@ namespace capsph {
 // The members are those of the gather functor, FluidForces.
 template <class Kernel, class Viscosity, class MemorySpace, class S = Real>
 struct SymmetricFluidForces : FluidForces<Kernel, Viscosity, MemorySpace, S> {
-  // The partner fluid flags above which particle i takes its share of a pair: a fluid i takes
-  // from fluid partners (flag 1 > 0.5), and from solid ones (0 > -1) when solids are in the
-  // sums; a solid i takes nothing (no flag exceeds 2).
-  KOKKOS_INLINE_FUNCTION static Real taking_above(const bool i_fluid, const bool include_solids) {
-    return !i_fluid ? Real(2) : (include_solids ? Real(-1) : Real(0.5));
-  }
-
   struct Pairs : GivingLaneWalk<Pairs> {
     const SymmetricFluidForces& f;
     int i;
     Real xi, yi, vxi, vyi;
     S cutoff2, rho_i, p_term_i, c_i, mu_i, m_i;
-    // i takes a pair's term when the partner's fluid flag (1 or 0) exceeds this (taking_above).
-    // A per-lane compare of doubles: loop-invariant bools in the block cost GCC 12 some forty
-    // scalar instructions per block to spread into vector masks.
-    Real i_takes_above;
+    Real i_takes_above;  // taking_above(): i takes its share when the partner's flag exceeds it
     S lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
     S give_x[simd_lanes] = {}, give_y[simd_lanes] = {};  // j's share of the block's pairs
 
@@ -93,7 +83,7 @@ struct SymmetricFluidForces : FluidForces<Kernel, Viscosity, MemorySpace, S> {
                   S(f.partners.sound_speed(i)),
                   S(f.partners.viscosity(i)),
                   S(f.mass(i)),
-                  taking_above(i_fluid, f.include_solids)};
+                  f.taking_above(i_fluid)};
       for_each_forward_range(f.cells, i, f.x(i), f.y(i), support, pairs);
       f.ax(i) += Real(sum_lanes(pairs.lane_ax));
       f.ay(i) += Real(sum_lanes(pairs.lane_ay));
