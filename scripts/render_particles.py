@@ -1,0 +1,108 @@
+#!/usr/bin/python3
+"""Draws one particle snapshot: the whole scene and zooms, coloured by kind, density and pressure.
+
+    /usr/bin/python3 scripts/render_particles.py RUN_DIR_OR_SNAPSHOT OUT.png
+        [--zoom XMIN,XMAX,YMIN,YMAX] ... [--fields kind rho p vy] [--units mm]
+
+Each --zoom adds a row of panels for that window (metres); the first row is the whole scene.
+Particles are drawn as discs of the lattice spacing, so gaps, rails and overlaps show as they are.
+"""
+import argparse
+import glob
+import os
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import EllipseCollection  # noqa: E402
+
+
+def snapshot_path(path):
+    if os.path.isdir(path):
+        snaps = sorted(glob.glob(os.path.join(path, "snapshots", "snap_*.h5")))
+        if not snaps:
+            raise SystemExit(f"{path}: no snapshots/snap_*.h5")
+        return snaps[-1]
+    return path
+
+
+def spacing_of(f):
+    text = f["run/parameters"][()].decode()
+    for line in text.splitlines():
+        if line.startswith("spacing"):
+            return float(line.split("=")[1].split("#")[0])
+    raise SystemExit("no spacing in run/parameters")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("snapshot")
+    ap.add_argument("out")
+    ap.add_argument("--zoom", type=lambda s: [float(v) for v in s.split(",")], action="append",
+                    default=[], metavar="XMIN,XMAX,YMIN,YMAX")
+    ap.add_argument("--fields", nargs="+", default=["kind", "rho", "p"])
+    ap.add_argument("--units", choices=["m", "mm"], default="mm")
+    ap.add_argument("--title", default="")
+    args = ap.parse_args()
+
+    path = snapshot_path(args.snapshot)
+    with h5py.File(path, "r") as f:
+        fields = {k: f["fields"][k][()] for k in f["fields"]}
+        time = f.attrs["time"]
+        spacing = spacing_of(f)
+        name = f["run/scene_name"][()].decode()
+    scale = 1e3 if args.units == "mm" else 1.0
+    x, y = fields["x"] * scale, fields["y"] * scale
+    fluid = fields["kind"] == 0
+    windows = [None] + args.zoom
+    nrow, ncol = len(windows), len(args.fields)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.6 * ncol, 4.6 * nrow), squeeze=False)
+    for r, window in enumerate(windows):
+        for c, field in enumerate(args.fields):
+            ax = axes[r][c]
+            values = fields[field].astype(float)
+            show = np.ones_like(fluid) if field == "kind" else fluid
+            if window is not None:
+                x0, x1, y0, y1 = (v * scale for v in window)
+                inside = (x > x0 - spacing * scale) & (x < x1 + spacing * scale) & \
+                         (y > y0 - spacing * scale) & (y < y1 + spacing * scale)
+            else:
+                inside = np.ones_like(fluid)
+            # Solids grey in the field panels: their values would stretch the fluid's colour range.
+            if field != "kind":
+                solid = (~fluid) & inside
+                ax.add_collection(EllipseCollection(
+                    0.9 * spacing * scale, 0.9 * spacing * scale, 0, units="xy",
+                    offsets=np.c_[x[solid], y[solid]], transOffset=ax.transData,
+                    facecolors="0.8", edgecolors="none"))
+            sel = show & inside
+            coll = EllipseCollection(0.9 * spacing * scale, 0.9 * spacing * scale, 0, units="xy",
+                                     offsets=np.c_[x[sel], y[sel]], transOffset=ax.transData,
+                                     cmap="coolwarm" if field != "kind" else "tab10",
+                                     edgecolors="none")
+            coll.set_array(values[sel])
+            if field == "kind":
+                coll.set_clim(0, 9)
+            ax.add_collection(coll)
+            if field != "kind":
+                fig.colorbar(coll, ax=ax, shrink=0.8)
+            if window is None:
+                ax.set_xlim(x.min() - spacing * scale, x.max() + spacing * scale)
+                ax.set_ylim(y.min() - spacing * scale, y.max() + spacing * scale)
+            else:
+                ax.set_xlim(x0, x1)
+                ax.set_ylim(y0, y1)
+            ax.set_aspect("equal")
+            ax.set_title(f"{field}" + ("" if window is None else " (zoom)"), fontsize=9)
+            ax.tick_params(labelsize=7)
+    fig.suptitle(args.title or f"{name}, t = {time * 1e3:.2f} ms ({os.path.basename(path)})",
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=110)
+
+
+if __name__ == "__main__":
+    main()
