@@ -47,7 +47,7 @@ void run_fluid_forces(benchmark::State& st, const ForceParameters& prm) {
   Lattice lat = make_lattice(static_cast<int>(st.range(0)));
   const auto materials = make_materials();
   const ForceContext<Space> ctx{lat.cells.view(), materials, make_pair_strength(),
-                                make_partner_data<Exec>(materials, lat.state)};
+                                make_partner_data<Exec>(materials, lat.state), {}, 0};
   select_force_evaluation<Exec>(prm)(prm, ctx, lat.state);  // rho and p for the timed pass
   run_timed(st, [&] {
     if constexpr (symmetric)
@@ -117,7 +117,7 @@ void run_capillary(benchmark::State& st, const CapillaryTerms terms,
   Lattice lat = make_lattice(static_cast<int>(st.range(0)), options);
   const auto materials = make_materials();
   const ForceContext<Space> ctx{lat.cells.view(), materials, make_pair_strength(),
-                                make_partner_data<Exec>(materials, lat.state)};
+                                make_partner_data<Exec>(materials, lat.state), {}, 0};
   const auto capillary = select_capillary_evaluation<Exec>(prm);
   run_timed(st, [&] { capillary(prm, ctx, lat.state); });
   set_counters(st, lat.state.size(),

@@ -32,55 +32,46 @@ def snapshot_path(path):
 def spacing_of(f):
     text = f["run/parameters"][()].decode()
     for line in text.splitlines():
-        if line.startswith("spacing"):
+        if line.split("=")[0].strip() == "spacing":
             return float(line.split("=")[1].split("#")[0])
     raise SystemExit("no spacing in run/parameters")
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("snapshot")
-    ap.add_argument("out")
-    ap.add_argument("--zoom", type=lambda s: [float(v) for v in s.split(",")], action="append",
-                    default=[], metavar="XMIN,XMAX,YMIN,YMAX")
-    ap.add_argument("--fields", nargs="+", default=["kind", "rho", "p"])
-    ap.add_argument("--units", choices=["m", "mm"], default="mm")
-    ap.add_argument("--title", default="")
-    args = ap.parse_args()
-
-    path = snapshot_path(args.snapshot)
+def draw(path, out, windows, fields=("kind", "rho", "p"), units="mm", title=""):
+    """Draws snapshot `path` into `out`: a row of panels (one per field) for the whole scene and
+    one more row per window (x0, x1, y0, y1 in metres)."""
     with h5py.File(path, "r") as f:
-        fields = {k: f["fields"][k][()] for k in f["fields"]}
+        data = {k: f["fields"][k][()] for k in f["fields"]}
         time = f.attrs["time"]
         spacing = spacing_of(f)
         name = f["run/scene_name"][()].decode()
-    scale = 1e3 if args.units == "mm" else 1.0
-    x, y = fields["x"] * scale, fields["y"] * scale
-    fluid = fields["kind"] == 0
-    windows = [None] + args.zoom
-    nrow, ncol = len(windows), len(args.fields)
+    scale = 1e3 if units == "mm" else 1.0
+    x, y = data["x"] * scale, data["y"] * scale
+    fluid = data["kind"] == 0
+    rows = [None] + list(windows)
+    nrow, ncol = len(rows), len(fields)
     fig, axes = plt.subplots(nrow, ncol, figsize=(4.6 * ncol, 4.6 * nrow), squeeze=False)
-    for r, window in enumerate(windows):
-        for c, field in enumerate(args.fields):
+    disc = 0.9 * spacing * scale
+    for r, window in enumerate(rows):
+        for c, field in enumerate(fields):
             ax = axes[r][c]
-            values = fields[field].astype(float)
+            values = data[field].astype(float)
             show = np.ones_like(fluid) if field == "kind" else fluid
             if window is not None:
                 x0, x1, y0, y1 = (v * scale for v in window)
-                inside = (x > x0 - spacing * scale) & (x < x1 + spacing * scale) & \
-                         (y > y0 - spacing * scale) & (y < y1 + spacing * scale)
+                pad = spacing * scale
+                inside = (x > x0 - pad) & (x < x1 + pad) & (y > y0 - pad) & (y < y1 + pad)
             else:
                 inside = np.ones_like(fluid)
             # Solids grey in the field panels: their values would stretch the fluid's colour range.
             if field != "kind":
                 solid = (~fluid) & inside
                 ax.add_collection(EllipseCollection(
-                    0.9 * spacing * scale, 0.9 * spacing * scale, 0, units="xy",
-                    offsets=np.c_[x[solid], y[solid]], transOffset=ax.transData,
-                    facecolors="0.8", edgecolors="none"))
+                    disc, disc, 0, units="xy", offsets=np.c_[x[solid], y[solid]],
+                    transOffset=ax.transData, facecolors="0.8", edgecolors="none"))
             sel = show & inside
-            coll = EllipseCollection(0.9 * spacing * scale, 0.9 * spacing * scale, 0, units="xy",
-                                     offsets=np.c_[x[sel], y[sel]], transOffset=ax.transData,
+            coll = EllipseCollection(disc, disc, 0, units="xy", offsets=np.c_[x[sel], y[sel]],
+                                     transOffset=ax.transData,
                                      cmap="coolwarm" if field != "kind" else "tab10",
                                      edgecolors="none")
             coll.set_array(values[sel])
@@ -98,10 +89,24 @@ def main():
             ax.set_aspect("equal")
             ax.set_title(f"{field}" + ("" if window is None else " (zoom)"), fontsize=9)
             ax.tick_params(labelsize=7)
-    fig.suptitle(args.title or f"{name}, t = {time * 1e3:.2f} ms ({os.path.basename(path)})",
+    fig.suptitle(title or f"{name}, t = {time * 1e3:.2f} ms ({os.path.basename(path)})",
                  fontsize=10)
     fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("snapshot")
+    ap.add_argument("out")
+    ap.add_argument("--zoom", type=lambda s: [float(v) for v in s.split(",")], action="append",
+                    default=[], metavar="XMIN,XMAX,YMIN,YMAX")
+    ap.add_argument("--fields", nargs="+", default=["kind", "rho", "p"])
+    ap.add_argument("--units", choices=["m", "mm"], default="mm")
+    ap.add_argument("--title", default="")
+    args = ap.parse_args()
+    draw(snapshot_path(args.snapshot), args.out, args.zoom, args.fields, args.units, args.title)
 
 
 if __name__ == "__main__":

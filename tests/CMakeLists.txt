@@ -82,3 +82,11 @@ add_test(NAME extremes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/extremes/run_extremes.sh $<TARGET_FILE:capsph>
                  ${CMAKE_CURRENT_BINARY_DIR}/extremes)
 set_tests_properties(extremes PROPERTIES PROCESSORS 2 TIMEOUT 300)
+# The wall the liquid touches (docs/walls.md): the quick tube's first fluid row after a 3 ms
+# relaxation on the extrapolated wall (stand-off, spacing, row gaps, nothing inside a wall) and
+# the repulsive model's collapsed skin, which the same measure must catch; both run records must
+# state the wall physics that ran.
+add_test(NAME walls.near_wall
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/walls/near_wall.sh $<TARGET_FILE:capsph>
+                 ${CMAKE_CURRENT_BINARY_DIR}/walls_near_wall)
+set_tests_properties(walls.near_wall PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")

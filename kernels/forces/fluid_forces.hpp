@@ -27,6 +27,7 @@ struct PairState {
   S rho_i, rho_j;
   S c_i, c_j;       // sound speeds
   S mu_i, mu_j;     // dynamic viscosities
+  S fluid_i, fluid_j;  // 1 for a fluid particle, 0 for a solid
 };
 
 struct NoViscosity {
@@ -69,19 +70,26 @@ struct ArtificialViscosity {
 // 1.5; with the first wall layer half a spacing below the surface the first fluid row needs
 // beta = 2 (first layer) to 4 (second), and the 1.5 cap leaves a measured 3 % slip in the
 // Poiseuille test, so the cap here is 4 (0.3 % at t = 0.1 s, 1.1 % at steady state).
+// solid_coupling scales the pairs with a solid: 1 for no-slip walls, 0 for free-slip walls
+// (docs/walls.md), whose solids then exert no viscous stress at all.
 template <class MemorySpace>
 struct LaminarViscosity {
   Real h;
   Kokkos::View<const Real*, MemorySpace> surface_nx, surface_ny, surface_depth;
+  Real solid_coupling = 1;
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION S artificial(const PairState<S>&) const {
     return 0;
   }
   // (mu_i + mu_j) (r_ij . grad_i W_ij) / (rho_i rho_j (r^2 + 0.01 h^2)): symmetric in i, j.
+  // The coupling factor is exactly 1 for a fluid pair, so it changes no bit of one.
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION S pair_coefficient(const PairState<S>& s) const {
     const S rdotg = s.rx * s.gx + s.ry * s.gy;
-    return (s.mu_i + s.mu_j) * rdotg / (s.rho_i * s.rho_j * (s.r2 + S(Real(0.01) * h * h)));
+    const S both_fluid = s.fluid_i * s.fluid_j;
+    const S coupling = both_fluid + (1 - both_fluid) * S(solid_coupling);
+    return (s.mu_i + s.mu_j) * rdotg / (s.rho_i * s.rho_j * (s.r2 + S(Real(0.01) * h * h))) *
+           coupling;
   }
   // beta of a particle at separation r from wall particle `wall` (r = x_particle - x_wall);
   // 1 when `wall` is a fluid particle (depth 0).
@@ -170,7 +178,9 @@ struct FluidForces {
             w.c_i,
             S(partners.sound_speed(j)),
             w.mu_i,
-            S(partners.viscosity(j))};
+            S(partners.viscosity(j)),
+            w.fluid_i,
+            S(partners.fluid(j))};
   }
   // The partner fluid flags above which particle i takes its share of a pair: a fluid i takes
   // from fluid partners (flag 1 > 0.5), and from solid ones (0 > -1) when solids are in the
@@ -192,7 +202,7 @@ struct FluidForces {
     const FluidForces& f;
     int i;
     Real xi, yi, vxi, vyi;
-    S cutoff2, rho_i, p_term_i, c_i, mu_i;
+    S cutoff2, rho_i, p_term_i, c_i, mu_i, fluid_i;
     Real i_takes_above;  // taking_above(): partners count when their fluid flag exceeds it
     S lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
 
@@ -231,6 +241,7 @@ struct FluidForces {
             S(p(i) / (rho_i * rho_i)),
             S(partners.sound_speed(i)),
             S(partners.viscosity(i)),
+            S(1),
             taking_above(true)};
     for_each_candidate_range(cells, x(i), y(i), support, sum);
     ax(i) = sum_lanes(sum.lane_ax) + gravity_x;

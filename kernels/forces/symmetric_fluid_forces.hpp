@@ -18,7 +18,7 @@ struct SymmetricFluidForces : FluidForces<Kernel, Viscosity, MemorySpace, S> {
     const SymmetricFluidForces& f;
     int i;
     Real xi, yi, vxi, vyi;
-    S cutoff2, rho_i, p_term_i, c_i, mu_i, m_i;
+    S cutoff2, rho_i, p_term_i, c_i, mu_i, fluid_i, m_i;
     Real i_takes_above;  // taking_above(): i takes its share when the partner's flag exceeds it
     S lane_ax[simd_lanes] = {}, lane_ay[simd_lanes] = {};
     S give_x[simd_lanes] = {}, give_y[simd_lanes] = {};  // j's share of the block's pairs
@@ -82,6 +82,7 @@ struct SymmetricFluidForces : FluidForces<Kernel, Viscosity, MemorySpace, S> {
                   S(f.p(i) / (rho_i * rho_i)),
                   S(f.partners.sound_speed(i)),
                   S(f.partners.viscosity(i)),
+                  S(f.partners.fluid(i)),
                   S(f.mass(i)),
                   f.taking_above(i_fluid)};
       for_each_forward_range(f.cells, i, f.x(i), f.y(i), support, pairs);

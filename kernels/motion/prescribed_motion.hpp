@@ -20,6 +20,13 @@ struct PrescribedMotion {
     if (ramp > 0 && t < start + ramp) return (t - start) / ramp;
     return 1;
   }
+  // d profile / dt at time t (1/s): 1/ramp during the ramp, else 0 (the kinks of the ramp are
+  // steps of the acceleration; the wall-pressure extrapolation of a moving solid needs it).
+  KOKKOS_INLINE_FUNCTION Real profile_rate(const Real t) const {
+    if (t < start || t >= stop) return 0;
+    if (ramp > 0 && t < start + ramp) return 1 / ramp;
+    return 0;
+  }
   // Integral of profile() from -infinity to t (s).
   KOKKOS_INLINE_FUNCTION Real profile_integral(Real t) const {
     if (t > stop) t = stop;

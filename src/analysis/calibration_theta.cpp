@@ -44,8 +44,6 @@ Pair find_pair(const Scene& scene) {
               "') must be a rectangle on the wall");
   if (solid < 0) bad_scene("the scene has no solid block or wall");
   if (scene.pair_force.shape == PairForceShape::none) bad_scene("the scene has no pair force");
-  if (!scene.repulsive_wall.enabled)
-    bad_scene("the scene has no [repulsive_wall]: nothing keeps the liquid out of the solid");
   p.liquid = static_cast<std::size_t>(scene.blocks[static_cast<std::size_t>(p.block)].material);
   p.solid = static_cast<std::size_t>(solid);
   if (p.liquid == p.solid) bad_scene("the drop and the wall share one material");
@@ -124,11 +122,16 @@ SessileRun run_sessile(const Scene& base, const Pair& pair, Real ratio, ThetaBra
   run.ratio = ratio;
   run.strength = ratio * s_ll;
   run.min_fluid_y = 1e300;
+  run.min_solid_distance = 1e300;
   std::vector<Real> t, left, right, fitted, cap;
   auto lowest_fluid = [&](const ParticleState<Kokkos::HostSpace>& st) {
     for (std::size_t i = 0; i < st.size(); ++i)
-      if (st.kind(i) == static_cast<int>(ParticleKind::fluid))
+      if (st.kind(i) == static_cast<int>(ParticleKind::fluid)) {
         run.min_fluid_y = std::fmin(run.min_fluid_y, st.y(i));
+        const Real dx = std::remainder(st.x(i) - wall.column_x, s.spacing);
+        run.min_solid_distance =
+            std::fmin(run.min_solid_distance, std::hypot(dx, st.y(i) - wall.top_row));
+      }
   };
   std::size_t first = 0;  // first sample inside the steady window
   Real next = 0;
@@ -209,8 +212,10 @@ SessileWall find_sessile_wall(const ParticleState<Kokkos::HostSpace>& state, Rea
   SessileWall w;
   w.top_row = -1e300;
   for (std::size_t i = 0; i < state.size(); ++i)
-    if (state.kind(i) == static_cast<int>(ParticleKind::solid))
-      w.top_row = std::fmax(w.top_row, state.y(i));
+    if (state.kind(i) == static_cast<int>(ParticleKind::solid) && state.y(i) > w.top_row) {
+      w.top_row = state.y(i);
+      w.column_x = state.x(i);
+    }
   if (w.top_row == -1e300) bad_scene("the state has no solid particles");
   w.surface = w.top_row + 0.5 * spacing;
   return w;

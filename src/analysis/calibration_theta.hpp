@@ -54,8 +54,9 @@ struct SessileAngle {
 
 // The wall the drop sits on: the top row of the solid particles, and its surface L0/2 above.
 struct SessileWall {
-  Real top_row = 0;  // y of the highest solid particle (m)
-  Real surface = 0;  // top_row + L0/2
+  Real top_row = 0;   // y of the highest solid particle (m)
+  Real surface = 0;   // top_row + L0/2
+  Real column_x = 0;  // x of one solid particle of the top row (the lattice's columns)
 };
 
 SessileWall find_sessile_wall(const ParticleState<Kokkos::HostSpace>& state, Real spacing);
@@ -74,9 +75,12 @@ struct SessileRun {
   long steps = 0;
   Real wall_seconds = 0;
   // The wall test: the lowest fluid particle over every step, and its distance from the top
-  // solid row (m; > 0: no fluid particle crossed the wall).
+  // solid row (m; > 0: no fluid particle crossed the wall); and the smallest distance of a fluid
+  // particle from a top-row solid over every step (m; >= L0/2: none inside a solid's own lattice
+  // cell; a particle in the hollow between two surface solids, at the wall face, is 0.71 L0 off).
   Real min_fluid_y = 0;
   Real min_gap = 0;
+  Real min_solid_distance = 0;
   Real max_speed = 0;   // largest fluid |u| of the final state (m/s)
 };
 

@@ -71,14 +71,14 @@ std::string calibration_toml(const SigmaCalibration& c, const std::string& key,
 
 // ---- Contact angle (analysis/calibration_theta.hpp) ----
 
-// A sessile scene: no fluid disc to make Laplace drops of, but a solid and repulsive walls.
+// A sessile scene: no fluid disc to make Laplace drops of, but a solid to wet.
 bool is_sessile_scene(const Scene& scene) {
   bool disc = false, solid = !scene.walls.empty();
   for (const Block& b : scene.blocks) {
     disc = disc || (b.shape == BlockShape::disc && b.kind == ParticleKind::fluid);
     solid = solid || b.kind == ParticleKind::solid;
   }
-  return !disc && solid && scene.repulsive_wall.enabled;
+  return !disc && solid;
 }
 
 std::string theta_inputs_of(const Scene& scene, const ThetaCalibrationSettings& s) {
@@ -208,17 +208,18 @@ int calibrate_contact_angle_command(const CalibrateArguments& args, const Scene&
   std::filesystem::create_directories(file.parent_path().empty() ? "." : file.parent_path());
   write_text_atomically(file, theta_calibration_toml(c, inputs, backend_name(args.backend)));
 
-  char line[200];
+  char line[240];
   out << "capsph calibrate: " << scene.name << " contact angle (" << c.runs.size()
       << " sessile runs, branch " << branch << ")\n";
   bool steady = true;
   for (const SessileRun& r : c.runs) {
     std::snprintf(line, sizeof line,
                   "  %-9s s_ls/s_ll %-6.4g: left %6.2f right %6.2f (std %.2f/%.2f) cap %6.2f, "
-                  "%.1f ms %s, min gap %.2f L0, %.1f s\n",
+                  "%.1f ms %s, min gap %.2f L0, nearest solid %.2f L0, %.1f s\n",
                   branch_name(r.start), r.ratio, r.final_angle.left, r.final_angle.right,
                   r.left_std, r.right_std, r.final_angle.cap, 1e3 * r.time,
-                  r.steady ? "steady" : "NOT STEADY", r.min_gap / scene.spacing, r.wall_seconds);
+                  r.steady ? "steady" : "NOT STEADY", r.min_gap / scene.spacing,
+                  r.min_solid_distance / scene.spacing, r.wall_seconds);
     out << line;
     steady = steady && r.steady;
   }

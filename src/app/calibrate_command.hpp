@@ -5,7 +5,7 @@
 // to a calibration file that is reused while its inputs (resolved scene, radii or ratios and
 // branch, code version) are unchanged.
 //
-// A scene with no fluid disc but a solid and [repulsive_wall] (a sessile scene) selects the
+// A scene with no fluid disc but a solid (a sessile scene) selects the
 // contact-angle calibration by itself:
 //   capsph calibrate cases/sessile_drop.toml [--ratios 0.25,0.5,0.8,0.95] [--branch both]
 #include "core/backend.hpp"

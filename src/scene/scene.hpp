@@ -86,9 +86,24 @@ struct PairForce {
   SourceLocation where;
 };
 
-// Monaghan-Kajtar (2009) repulsive walls (physics.md section 4). When enabled, solid particles
-// act on fluid only through this force, the pair force and the interfacial viscous force: they
-// are left out of the density and pressure sums.
+// How solid particles take part in the SPH sums (docs/walls.md):
+// - dynamic: solids enter every sum with their own summation density and EOS pressure;
+// - extrapolated: solids fill the fluid's density sum with their mass and carry a pressure
+//   extrapolated from the fluid next to them (Adami, Hu & Adams 2012);
+// - repulsive: solids leave the density, pressure and viscous sums; only the Monaghan-Kajtar
+//   force ([repulsive_wall]), the pair force and the interfacial force act between them and fluid.
+// `viscous` couples the fluid's laminar viscosity to the solids (no_slip, with the Morris
+// extrapolation of wall velocities) or not at all (free_slip).
+enum class WallModel { dynamic, extrapolated, repulsive };
+enum class WallViscous { no_slip, free_slip };
+
+struct WallTreatment {
+  WallModel model = WallModel::dynamic;
+  WallViscous viscous = WallViscous::no_slip;
+};
+
+// Monaghan-Kajtar (2009) repulsive boundary force (physics.md section 4): with the repulsive wall
+// model the only wall force; with the other models a guard against penetration on top of them.
 struct RepulsiveWall {
   bool enabled = false;
   Real strength = 0;       // K (m^2/s^2)
@@ -96,10 +111,14 @@ struct RepulsiveWall {
   Real spacing_ratio = 1;  // beta = fluid spacing / boundary spacing
 };
 
-// Interfacial viscous force (physics.md section 5): -2 eta* (v_l - v_s) per liquid-solid pair
-// closer than `cutoff` (L0^S).
+// Interfacial viscous force (physics.md section 5, docs/walls.md): per_pair, the method's
+// -2 eta* (v_l - v_s) per liquid-solid pair closer than `cutoff` (L0^S); smooth, the same with
+// each pair weighted by a kernel of support L0^S whose lattice sum is the pairs' mean count.
+enum class InterfacialForm { per_pair, smooth };
+
 struct InterfacialViscosity {
   bool enabled = false;
+  InterfacialForm form = InterfacialForm::per_pair;
   Real eta = 0;     // eta* (Pa s)
   Real cutoff = 0;  // m
 };
@@ -113,6 +132,18 @@ struct ContactAngleProbe {
   Vec2 wall_normal{0, 1};       // unit normal into the fluid region
   Vec2 liquid_direction{1, 0};  // unit vector along the wall, from the contact line into the liquid
   Real near = 0, far = 0;       // fit window, m from the wall (0, 0: 2h and 8h)
+  SourceLocation where;
+};
+
+// A velocity-profile probe (analysis/velocity_profile.hpp): across a straight channel between two
+// parallel wall faces, the flow velocity along the channel is fitted with a parabola, written to
+// the time series as u_wall_<name>, u_centre_<name> and profile_points_<name>; the slip length
+// follows (docs/walls.md).
+struct VelocityProfileProbe {
+  std::string name;
+  int across = 0;               // 0: faces at x = const (velocity along y), 1: faces at y = const
+  Real face_lo = 0, face_hi = 0;  // the two wall faces (m)
+  Real band_lo = 0, band_hi = 0;  // the stretch of channel sampled, along it (m)
   SourceLocation where;
 };
 
@@ -163,10 +194,12 @@ struct Scene {
   std::vector<std::string> groups;  // motion group names; Block/Wall::group index this
   std::vector<Motion> motions;
 
+  WallTreatment boundary;  // [boundary]: the wall model
   PairForce pair_force;
   RepulsiveWall repulsive_wall;
   InterfacialViscosity interfacial;
   std::vector<ContactAngleProbe> contact_angle_probes;
+  std::vector<VelocityProfileProbe> velocity_profile_probes;
 
   Real smoothing_length() const { return h_over_spacing * spacing; }
 };

@@ -138,10 +138,13 @@ void read_repulsive_wall(const Table& top, Scene& scene) {
 
 void read_interfacial(const Table& top, Scene& scene) {
   const Table t = top.table("interfacial_viscosity", "[interfacial_viscosity]",
-                            {"enabled", "eta", "cutoff"});
+                            {"enabled", "form", "eta", "cutoff"});
   if (!t.present()) return;
   InterfacialViscosity& iv = scene.interfacial;
   iv.enabled = t.boolean("enabled", true);
+  iv.form = t.choice("form", {"per_pair", "smooth"}, "per_pair") == "smooth"
+                ? InterfacialForm::smooth
+                : InterfacialForm::per_pair;
   iv.eta = t.real("eta", Range::non_negative(), "Pa s");
   iv.cutoff = t.real("cutoff", Range::positive(), "m");
 }

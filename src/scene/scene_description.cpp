@@ -1,5 +1,6 @@
 #include "scene/scene_description.hpp"
 
+#include "scene/scene_boundary.hpp"
 #include "scene/scene_toml.hpp"
 
 #include <cmath>
@@ -101,6 +102,10 @@ std::string describe_scene(const Scene& s) {
     << "density_summation = " << quoted(s.density_from_fluid_only ? "fluid_only" : "all") << "\n"
     << "clamp_negative_pressure = " << boolean(s.clamp_negative_pressure) << "\n";
 
+  o << "\n[boundary]\n"
+    << "model = " << quoted(detail::wall_model_name(s.boundary.model)) << "\n"
+    << "viscous = " << quoted(detail::wall_viscous_name(s.boundary.viscous)) << "\n";
+
   o << "\n[output]\n"
     << "snapshot_interval = " << number(s.snapshot_interval) << "  # s\n"
     << "series_interval = " << number(s.series_interval) << "  # s\n"
@@ -189,6 +194,8 @@ std::string describe_scene(const Scene& s) {
       << "spacing_ratio = " << number(s.repulsive_wall.spacing_ratio) << "\n";
   if (s.interfacial.enabled)
     o << "\n[interfacial_viscosity]\n"
+      << "form = "
+      << quoted(s.interfacial.form == InterfacialForm::smooth ? "smooth" : "per_pair") << "\n"
       << "eta = " << number(s.interfacial.eta) << "  # Pa s\n"
       << "cutoff = " << number(s.interfacial.cutoff) << "  # m\n";
 

@@ -59,4 +59,32 @@ void read_contact_angle_probes(const Table& top, Scene& scene) {
   }
 }
 
+void read_velocity_profile_probes(const Table& top, Scene& scene) {
+  std::set<std::string> names;
+  for (const Table& t : top.tables("velocity_profile", "[[velocity_profile]]",
+                                   {"name", "across", "faces", "band"})) {
+    VelocityProfileProbe p;
+    p.where = t.where();
+    p.name = t.string("name");
+    if (!column_safe(p.name))
+      t.fail("name", "expected letters, digits and '_' only (the name is part of the time "
+                     "series' column names), got '" + p.name + "'");
+    if (!names.insert(p.name).second)
+      t.fail("name", "another [[velocity_profile]] probe is already named '" + p.name + "'");
+    p.across = t.choice("across", {"x", "y"}, "x") == "y" ? 1 : 0;
+    const Vec2 faces = t.vec2("faces", "m"), band = t.vec2("band", "m");
+    if (!(faces[1] > faces[0]))
+      t.fail("faces", "expected [lo, hi] with lo < hi (the two wall faces, m), got [" +
+                          format_real(faces[0]) + ", " + format_real(faces[1]) + "]");
+    if (!(band[1] > band[0]))
+      t.fail("band", "expected [lo, hi] with lo < hi (m along the channel), got [" +
+                         format_real(band[0]) + ", " + format_real(band[1]) + "]");
+    p.face_lo = faces[0];
+    p.face_hi = faces[1];
+    p.band_lo = band[0];
+    p.band_hi = band[1];
+    scene.velocity_profile_probes.push_back(p);
+  }
+}
+
 }  // namespace capsph::detail

@@ -3,6 +3,7 @@
 #include "scene/scene_reader.hpp"
 #include "scene/scene_precision.hpp"
 
+#include "scene/scene_boundary.hpp"
 #include "scene/scene_capillary.hpp"
 
 #include "scene/particle_builder.hpp"
@@ -213,8 +214,8 @@ Scene parse_scene(const std::string& text, const std::string& file,
 
   const Table top(ctx, &root, "", "the top level",
                   {"scene", "domain", "discretisation", "time", "physics", "output", "material",
-                   "block", "wall", "motion", "pair_force", "repulsive_wall",
-                   "interfacial_viscosity", "contact_angle"});
+                   "block", "wall", "motion", "boundary", "pair_force", "repulsive_wall",
+                   "interfacial_viscosity", "contact_angle", "velocity_profile"});
   const Table info = top.table("scene", "[scene]", {"name"});
   std::string stem = std::filesystem::path(file).stem().string();
   scene.name = info.string("name", stem.empty() ? std::string("scene") : stem);
@@ -227,7 +228,9 @@ Scene parse_scene(const std::string& text, const std::string& file,
   read_output(top, scene);
   detail::read_objects(top, scene);
   detail::read_capillary(top, scene);
+  detail::read_boundary(top, scene);
   detail::read_contact_angle_probes(top, scene);
+  detail::read_velocity_profile_probes(top, scene);
   read_pressure_clamp(top, scene);
   check_particle_estimate(top, scene);
   detail::check_precision_resolves_motions(scene);

@@ -14,14 +14,14 @@ namespace capsph {
 // The time series' columns for this scene: TimeSeriesWriter::standard_columns(), then for each
 // probe P: theta_P (degrees, through the liquid), contact_x_P, contact_y_P (m, where the fitted
 // interface meets the wall) and fit_points_P (interface points in the fit; 0: not measurable in
-// this row, and the other three are 0 too).
+// this row, and the other three are 0 too); then for each velocity-profile probe V: u_wall_V,
+// u_centre_V (m/s, analysis/velocity_profile.hpp) and profile_points_V (0: no fit).
 std::vector<std::string> series_columns(const Scene& scene);
 
 class ContactAngleSeries {
  public:
   explicit ContactAngleSeries(const Scene& scene);
-  bool empty() const { return scene_.contact_angle_probes.empty(); }
-  // Appends the four values of every probe to `row`.
+  // Appends the values of every probe to `row`, in the order of series_columns().
   void append(const ParticleState<Kokkos::HostSpace>& state, std::vector<double>& row) const;
 
  private:

@@ -11,6 +11,8 @@
 #include "forces/capillary_forces.hpp"
 #include "forces/symmetric_fluid_forces.hpp"
 #include "solver/force_selection.hpp"
+#include "walls/extrapolated_wall_pressure.hpp"
+#include "walls/smooth_interfacial_viscosity.hpp"
 
 #include <type_traits>
 
@@ -65,14 +67,21 @@ void evaluate_density_and_forces(const ForceParameters& prm,
   Kokkos::parallel_for("capsph::eos", all,
                        TaitPressure<Space>{materials, s.rho, s.material, s.p,
                                            prm.clamp_negative_pressure});
+  if (prm.extrapolated_walls)
+    Kokkos::parallel_for("capsph::wall_pressure", all,
+                         ExtrapolatedWallPressure<Kernel, Space>{
+                             kernel, cells, ctx.partners, materials, ctx.motions, s.material,
+                             s.group, s.x, s.y, s.rho, s.p, prm.gravity_x, prm.gravity_y,
+                             ctx.time, prm.clamp_negative_pressure});
+  const LaminarViscosity<Space> laminar{prm.h, s.surface_nx, s.surface_ny, s.surface_depth,
+                                        prm.solid_viscous_coupling};
   Viscosity viscosity{};
   if constexpr (std::is_same_v<Viscosity, ArtificialViscosity>) {
     viscosity = ArtificialViscosity{prm.alpha, prm.beta, prm.h};
   } else if constexpr (std::is_same_v<Viscosity, LaminarViscosity<Space>>) {
-    viscosity = LaminarViscosity<Space>{prm.h, s.surface_nx, s.surface_ny, s.surface_depth};
+    viscosity = laminar;
   } else if constexpr (std::is_same_v<Viscosity, ArtificialAndLaminarViscosity<Space>>) {
-    viscosity = ArtificialAndLaminarViscosity<Space>{
-        {prm.alpha, prm.beta, prm.h}, {prm.h, s.surface_nx, s.surface_ny, s.surface_depth}};
+    viscosity = ArtificialAndLaminarViscosity<Space>{{prm.alpha, prm.beta, prm.h}, laminar};
   }
   if constexpr (sweeps_symmetric_pairs<ExecSpace>)
     compute_symmetric_fluid_forces<ExecSpace>(
@@ -119,16 +128,23 @@ void evaluate_capillary(const ForceParameters& prm,
     wall = MonaghanKajtarWall{prm.wall_k_over_beta, prm.wall_h};
   Interfacial interfacial{};
   if constexpr (std::is_same_v<Interfacial, InterfacialViscousForce>)
-    interfacial = InterfacialViscousForce{prm.interfacial_eta, prm.interfacial_cutoff};
-  Kokkos::parallel_for("capsph::capillary_forces", Kokkos::RangePolicy<ExecSpace>(0, s.size()),
+    interfacial = Interfacial{prm.interfacial_eta, prm.interfacial_cutoff};
+  const Kokkos::RangePolicy<ExecSpace> all(0, s.size());
+  Kokkos::parallel_for("capsph::capillary_forces", all,
                        CapillaryForces<Pair, Wall, Interfacial, Space, S>{
                            pair, wall, interfacial, ctx.cells, ctx.partners, s.x, s.y, s.vx,
                            s.vy, s.mass, s.ax, s.ay});
+  if (prm.interfacial && prm.interfacial_smooth)
+    Kokkos::parallel_for("capsph::smooth_interfacial_viscosity", all,
+                         SmoothInterfacialViscosity<Space>{
+                             ctx.cells, ctx.partners, s.x, s.y, s.vx, s.vy, s.mass, s.ax, s.ay,
+                             prm.interfacial_eta, prm.interfacial_cutoff,
+                             prm.interfacial_contact_count, prm.interfacial_contact_weight});
 }
 
 template <class ExecSpace, class S, class Pair, class Wall>
 ForceEvaluation<typename ExecSpace::memory_space> select_interfacial(const ForceParameters& prm) {
-  if (prm.interfacial)
+  if (prm.interfacial && !prm.interfacial_smooth)
     return &evaluate_capillary<ExecSpace, S, Pair, Wall, InterfacialViscousForce>;
   return &evaluate_capillary<ExecSpace, S, Pair, Wall, NoInterfacialViscosity>;
 }

@@ -4,6 +4,7 @@
 
 #include "forces/pair_force_shapes.hpp"
 #include "integration/leapfrog.hpp"
+#include "walls/smooth_interfacial_viscosity.hpp"
 #include "solver/force_selection.hpp"
 
 #include <cmath>
@@ -69,6 +70,19 @@ Real estimated_surface_tension(const Scene& scene) {
   return std::fabs(density * density / 3 * s_max * integral);
 }
 
+// The largest rate k = 2 eta* N / m of the interfacial drag on a liquid particle of the lightest
+// material (time_step.hpp). N: per pair, a bound on the partners' count (the lattice sites
+// within L0^S of a point number at most pi (L0^S / L0 + 1/sqrt(2))^2); smooth, the contact count
+// N_c, which that form never exceeds.
+Real interfacial_drag_rate(const Scene& scene, const Real min_density) {
+  const Real reach = scene.interfacial.cutoff / scene.spacing + 0.7071067811865476;
+  const Real partners = scene.interfacial.form == InterfacialForm::smooth
+                            ? interfacial_contact(scene.interfacial.cutoff / scene.spacing).count
+                            : 3.14159265358979323846 * reach * reach;
+  const Real mass = min_density * scene.spacing * scene.spacing;
+  return 2 * scene.interfacial.eta * partners / mass;
+}
+
 ForceParameters force_parameters(const Scene& scene) {
   ForceParameters p;
   p.kernel = scene.kernel;
@@ -91,13 +105,19 @@ ForceParameters force_parameters(const Scene& scene) {
   p.wall_k_over_beta = scene.repulsive_wall.strength / scene.repulsive_wall.spacing_ratio;
   p.wall_h = scene.repulsive_wall.range > 0 ? scene.repulsive_wall.range : p.h;
   p.interfacial = scene.interfacial.enabled;
+  p.interfacial_smooth = scene.interfacial.form == InterfacialForm::smooth;
   p.interfacial_eta = scene.interfacial.eta;
   p.interfacial_cutoff = scene.interfacial.cutoff;
-  // Repulsive walls replace the dynamic boundary: solids leave the density and pressure sums.
-  if (p.repulsive_wall) {
-    p.solids_in_sums = false;
-    p.fluid_only_density = true;
+  if (p.interfacial_smooth) {
+    const InterfacialContact c = interfacial_contact(scene.interfacial.cutoff / scene.spacing);
+    p.interfacial_contact_count = c.count;
+    p.interfacial_contact_weight = c.weight;
   }
+  // The wall model (scene.walls, docs/walls.md); the reader has made density_from_fluid_only
+  // agree with it, so what the run record says is what runs.
+  p.solids_in_sums = scene.boundary.model != WallModel::repulsive;
+  p.extrapolated_walls = scene.boundary.model == WallModel::extrapolated;
+  p.solid_viscous_coupling = scene.boundary.viscous == WallViscous::no_slip ? 1 : 0;
   return p;
 }
 
@@ -188,6 +208,8 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   if (scene.pair_force.shape != PairForceShape::none)
     limit_inputs_.surface_tension = estimated_surface_tension(scene);
   limit_inputs_.min_density = min_density;
+  if (scene.interfacial.enabled)
+    limit_inputs_.interfacial_drag_rate = interfacial_drag_rate(scene, min_density);
 
   // Cells half the SPH support high and a quarter wide: the SPH loops then scan about 4.5
   // support^2 of candidates per particle instead of 9 (cell_grid.hpp, docs/performance.md); the
@@ -229,7 +251,8 @@ void Simulation<ExecSpace>::measure_max_acceleration() {
 template <class ExecSpace>
 void Simulation<ExecSpace>::evaluate_forces() {
   fill_partner_data<ExecSpace>(partners_, materials_, state_);  // after every reorder
-  const ForceContext<memory_space> ctx{cells_.view(), materials_, pair_strength_, partners_};
+  const ForceContext<memory_space> ctx{cells_.view(), materials_, pair_strength_, partners_,
+                                       motions_, time_};
   force_evaluation_(params_, ctx, state_);
   if (capillary_evaluation_) capillary_evaluation_(params_, ctx, state_);
   measure_max_acceleration();

@@ -30,7 +30,9 @@ struct ForceParameters {
   bool laminar = false;
   bool fluid_only_density = false;
   bool clamp_negative_pressure = true;
-  bool solids_in_sums = true;  // false with repulsive walls
+  bool solids_in_sums = true;  // false with the repulsive wall model
+  bool extrapolated_walls = false;  // solids' p and rho extrapolated from the fluid (docs/walls.md)
+  Real solid_viscous_coupling = 1;  // 1: no-slip walls in the laminar term, 0: free slip
   Real gravity_x = 0, gravity_y = 0;
 
   // Capillary terms (kernels/forces/capillary_forces.hpp)
@@ -39,8 +41,9 @@ struct ForceParameters {
   int num_materials = 0;
   bool repulsive_wall = false;
   Real wall_k_over_beta = 0, wall_h = 0;
-  bool interfacial = false;
+  bool interfacial = false, interfacial_smooth = false;
   Real interfacial_eta = 0, interfacial_cutoff = 0;
+  Real interfacial_contact_count = 0, interfacial_contact_weight = 0;  // N_c, S_c (smooth form)
 
   // Largest interaction distance of any enabled term (the neighbour grid's cell size).
   Real max_cutoff() const;
@@ -53,6 +56,8 @@ struct ForceContext {
   MaterialTable<MemorySpace> materials;
   Kokkos::View<const Real*, MemorySpace> pair_strength;  // num_materials^2
   PartnerData<MemorySpace> partners;  // filled for the state's current order (fill_partner_data)
+  MotionTable<MemorySpace> motions;   // by motion group
+  Real time = 0;                      // of the state being evaluated
 };
 
 // What a Simulation holds besides the particles and the scene: enough, with the state in its

@@ -5,7 +5,8 @@
 namespace capsph {
 
 Real TimeStepLimits::smallest() const {
-  return std::fmin(std::fmin(acoustic, viscous), std::fmin(force, capillary));
+  return std::fmin(std::fmin(std::fmin(acoustic, viscous), std::fmin(force, capillary)),
+                   interfacial);
 }
 
 std::string TimeStepLimits::binding() const {
@@ -13,7 +14,8 @@ std::string TimeStepLimits::binding() const {
   if (s == acoustic) return "acoustic (0.25 h/c)";
   if (s == viscous) return "viscous (0.125 h^2/nu)";
   if (s == force) return "force (0.25 sqrt(h/|f|max))";
-  return "capillary (0.25 sqrt(rho h^3/(2 pi sigma)))";
+  if (s == capillary) return "capillary (0.25 sqrt(rho h^3/(2 pi sigma)))";
+  return "interfacial (0.5 m/(2 eta* N))";
 }
 
 TimeStepLimits time_step_limits(const TimeStepInputs& in) {
@@ -24,6 +26,7 @@ TimeStepLimits time_step_limits(const TimeStepInputs& in) {
   if (in.max_acceleration > 0) lim.force = 0.25 * std::sqrt(h / in.max_acceleration);
   if (in.surface_tension > 0 && in.min_density > 0)
     lim.capillary = 0.25 * std::sqrt(in.min_density * h * h * h / (2 * M_PI * in.surface_tension));
+  if (in.interfacial_drag_rate > 0) lim.interfacial = 0.5 / in.interfacial_drag_rate;
   return lim;
 }
 

@@ -1,7 +1,10 @@
 #pragma once
 // Time-step limits (Morris et al. 1997 and the capillary limit; physics.md section 1):
 //   dt <= 0.25 h / c,   dt <= 0.125 h^2 / nu,   dt <= 0.25 sqrt(h / |f|max),
-//   dt <= 0.25 sqrt(rho h^3 / (2 pi sigma)).
+//   dt <= 0.25 sqrt(rho h^3 / (2 pi sigma)),
+// and the interfacial drag's (docs/walls.md): the force -k (v_l - v_s) with the largest rate
+// k = 2 eta* N / m_l decays a velocity by (1 - k dt) per leapfrog step, so dt <= 0.5 / k keeps
+// that factor at or above one half.
 #include "core/types.hpp"
 
 #include <string>
@@ -13,6 +16,7 @@ struct TimeStepLimits {
   Real viscous = 1e300;    // 0.125 h^2 / nu_max
   Real force = 1e300;      // 0.25 sqrt(h / |a|max)
   Real capillary = 1e300;  // 0.25 sqrt(rho h^3 / (2 pi sigma))
+  Real interfacial = 1e300;  // 0.5 / k, k the largest interfacial drag rate
 
   Real smallest() const;
   // Name of the limit that sets smallest().
@@ -26,6 +30,7 @@ struct TimeStepInputs {
   Real max_acceleration = 0;
   Real min_density = 0;           // for the capillary limit
   Real surface_tension = 0;       // sigma (N/m); 0: no capillary limit
+  Real interfacial_drag_rate = 0;  // k (1/s); 0: no interfacial limit
 };
 
 TimeStepLimits time_step_limits(const TimeStepInputs& in);

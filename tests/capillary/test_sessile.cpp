@@ -1,10 +1,10 @@
 // Sessile drops (cases/sessile_drop.toml, physics.md sections 3, 4, 7; docs/sessile.md): a drop
 // laid on the wall as a 1.0 x 0.5 mm rectangle (initial angle 90) spreads or retracts to the
 // static angle its liquid-solid strength s_ls gives. The strengths are the calibrated ones of
-// docs/sessile.md ("Calibration", advancing branch, measured with measure_contact_angle):
-// s_ls/s_ll = 0.265 -> 120 degrees, 0.784 -> 65, 0.93 -> 45. Near 45 the advancing branch is
-// steep (0.92: 48.8, 0.93: 45.1, 0.94: 40.5 degrees), so the 45-degree case holds its 3 degrees
-// only because the runs are deterministic: a change of 0.007 in the ratio leaves the band.
+// docs/sessile.md for the case's extrapolated wall ("Calibration", advancing branch, measured
+// with measure_contact_angle): s_ls/s_ll = 0.2337 -> 120 degrees, 0.6717 -> 65, 0.7643 -> 45.
+// Near 45 the advancing branch is steep (about 190 degrees per unit of the ratio), so the
+// 45-degree case holds its 3 degrees only because the runs are deterministic.
 // calibrate_contact_angle() runs them, each until the angle changes by less than 0.5 degrees
 // over 3 ms (20 ms at most), and measures the angle with
 // measure_contact_angle on both contact lines (and the cap formula tan(theta/2) = 2H/L).
@@ -38,7 +38,7 @@ TYPED_TEST(SessileTest, ReachesTheCalibratedAngle) {
   const Scene scene = read_scene(capsph::testing::case_path("sessile_drop.toml"), {});
   const double L0 = scene.spacing, sigma = 0.073, mu = scene.materials.at(0).viscosity;
   ThetaCalibrationSettings settings;
-  settings.ratios = {0.265, 0.784, 0.93};
+  settings.ratios = {0.2337, 0.6717, 0.7643};
   const ThetaCalibration cal = calibrate_contact_angle<TypeParam>(scene, settings);
   ASSERT_EQ(cal.runs.size(), 3u);
 
@@ -47,11 +47,12 @@ TYPED_TEST(SessileTest, ReachesTheCalibratedAngle) {
     const SessileRun& r = cal.runs[k];
     std::printf(
         "sessile s_ls/s_ll %.3f (target %.0f): left %.2f right %.2f (std %.2f/%.2f), mean %.2f, "
-        "cap %.2f; %s after %.1f ms, %ld steps, %.1f s; min gap to the top solid row %.2f L0; "
-        "mu|u|max/sigma %.2e\n",
+        "cap %.2f; %s after %.1f ms, %ld steps, %.1f s; min gap to the top solid row %.2f L0, "
+        "nearest solid %.2f L0; mu|u|max/sigma %.2e\n",
         r.ratio, targets[k], r.final_angle.left, r.final_angle.right, r.left_std, r.right_std,
         r.final_angle.fitted, r.final_angle.cap, r.steady ? "steady" : "NOT steady",
-        1e3 * r.time, r.steps, r.wall_seconds, r.min_gap / L0, mu * r.max_speed / sigma);
+        1e3 * r.time, r.steps, r.wall_seconds, r.min_gap / L0, r.min_solid_distance / L0,
+        mu * r.max_speed / sigma);
     ASSERT_TRUE(r.final_angle.valid);
     EXPECT_TRUE(r.steady);
     // The bound: within 3 degrees of the requested angle, on both contact lines.
@@ -64,16 +65,18 @@ TYPED_TEST(SessileTest, ReachesTheCalibratedAngle) {
     if (targets[k] > 50) {
       EXPECT_NEAR(r.final_angle.cap, r.final_angle.fitted, 3.0);
     }
-    // No fluid particle ever crossed the wall: the lowest one over every step stays above the
-    // top solid row (docs/sessile.md: gap >= 1.14 L0 at K = 3).
-    EXPECT_GT(r.min_gap, 0.5 * L0);
+    // No fluid particle ever entered the wall: none came closer than L0/2 to a surface solid
+    // over every step (docs/walls.md: the spreading edge of a wetting drop settles in the
+    // hollows between two surface solids, 0.71 L0 from each).
+    EXPECT_GT(r.min_gap, 0.0);
+    EXPECT_GE(r.min_solid_distance, 0.5 * L0);
     // Spurious currents at rest: a bound that fails only on a broken balance.
     EXPECT_LT(mu * r.max_speed / sigma, 2e-2);
   }
   // The relation inverts: the strength for 90 degrees lies between the two points.
   const double r90 = ratio_for_contact_angle(cal, 90.0);
-  EXPECT_GT(r90, 0.265);
-  EXPECT_LT(r90, 0.784);
+  EXPECT_GT(r90, 0.2337);
+  EXPECT_LT(r90, 0.6717);
 }
 
 // A calibration table as the command writes it.
@@ -130,7 +133,7 @@ TEST(ThetaCalibrationFile, SceneAsksForAnAngle) {
   const std::filesystem::path file = dir.path() / "theta.toml";
   std::ofstream(file) << theta_calibration_toml(c, "inputs\n", "serial");
   std::string text = capsph::testing::read_text(capsph::testing::case_path("sessile_drop.toml"));
-  const std::string old_entry = "{ a = \"liquid\", b = \"solid\", s = 2.976e-2 }";
+  const std::string old_entry = "{ a = \"liquid\", b = \"solid\", s = 2.511e-2 }";
   const auto at = text.find(old_entry);
   ASSERT_NE(at, std::string::npos);
   auto scene_for = [&](const std::string& degrees) {

@@ -77,14 +77,15 @@ MaterialTable<Host> two_materials() {
   return m;
 }
 
+// coupling: the laminar term's solid coupling, 1 for no-slip walls, 0 for free-slip ones.
 template <class Viscosity>
-Viscosity make_viscosity(const double h, const ParticleState<Host>& s) {
+Viscosity make_viscosity(const double h, const ParticleState<Host>& s, const double coupling) {
   if constexpr (std::is_same_v<Viscosity, ArtificialViscosity>)
     return {0.1, 0.2, h};
   else if constexpr (std::is_same_v<Viscosity, LaminarViscosity<Host>>)
-    return {h, s.surface_nx, s.surface_ny, s.surface_depth};
+    return {h, s.surface_nx, s.surface_ny, s.surface_depth, coupling};
   else if constexpr (std::is_same_v<Viscosity, ArtificialAndLaminarViscosity<Host>>)
-    return {{0.1, 0.2, h}, {h, s.surface_nx, s.surface_ny, s.surface_depth}};
+    return {{0.1, 0.2, h}, {h, s.surface_nx, s.surface_ny, s.surface_depth, coupling}};
   else
     return {};
 }
@@ -95,7 +96,7 @@ struct Accelerations {
 
 template <class ExecSpace, class Viscosity, class S>
 Accelerations accelerations(const Configuration& c, const bool include_solids,
-                            const bool symmetric) {
+                            const bool symmetric, const double coupling = 1) {
   using Space = typename ExecSpace::memory_space;
   const double spacing = c.box.xmax / 40, h = 1.3 * spacing;
   const GaussianKernel kernel(h);
@@ -112,15 +113,16 @@ Accelerations accelerations(const Configuration& c, const bool include_solids,
   if (symmetric) {
     compute_symmetric_fluid_forces<ExecSpace>(
         SymmetricFluidForces<GaussianKernel, Viscosity, Space, S>{{
-            kernel, make_viscosity<Viscosity>(h, s), list.view(), partners, s.x, s.y, s.vx, s.vy,
+            kernel, make_viscosity<Viscosity>(h, s, coupling), list.view(), partners, s.x, s.y,
+            s.vx, s.vy,
             s.rho, s.p, s.mass, s.ax, s.ay, 0.5, -9.81, include_solids}},
         s.size());
   } else {
     Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, s.size()),
                          FluidForces<GaussianKernel, Viscosity, Space, S>{
-                             kernel, make_viscosity<Viscosity>(h, s), list.view(), partners, s.x,
-                             s.y, s.vx, s.vy, s.rho, s.p, s.mass, s.ax, s.ay, 0.5, -9.81,
-                             include_solids});
+                             kernel, make_viscosity<Viscosity>(h, s, coupling), list.view(),
+                             partners, s.x, s.y, s.vx, s.vy, s.rho, s.p, s.mass, s.ax, s.ay, 0.5,
+                             -9.81, include_solids});
   }
   const auto host = create_host_copy(s);  // fences
   Accelerations a{std::vector<double>(host.size()), std::vector<double>(host.size())};
@@ -132,15 +134,18 @@ Accelerations accelerations(const Configuration& c, const bool include_solids,
 }
 
 template <class ExecSpace, class Viscosity, class S>
-void check_against_gather(const char* name, const double relative_tolerance) {
+void check_against_gather(const char* name, const double relative_tolerance,
+                          const double coupling = 1) {
   std::mt19937 rng(41);
   for (const bool periodic : {false, true})
     for (const bool include_solids : {false, true}) {
       SCOPED_TRACE(std::string(name) + (periodic ? ", periodic x" : ", bounded") +
                    (include_solids ? ", solids in the sums" : ", fluid only"));
       const Configuration c = make_configuration(1.0 / 64, periodic, rng);
-      const Accelerations gather = accelerations<ExecSpace, Viscosity, S>(c, include_solids, false);
-      const Accelerations sweep = accelerations<ExecSpace, Viscosity, S>(c, include_solids, true);
+      const Accelerations gather =
+          accelerations<ExecSpace, Viscosity, S>(c, include_solids, false, coupling);
+      const Accelerations sweep =
+          accelerations<ExecSpace, Viscosity, S>(c, include_solids, true, coupling);
       double scale = 0;
       for (std::size_t k = 0; k < gather.ax.size(); ++k)
         scale = std::max({scale, std::fabs(gather.ax[k]), std::fabs(gather.ay[k])});
@@ -174,6 +179,36 @@ TYPED_TEST(SymmetricFluidForcesTest, MatchesTheGatherLoopInDouble) {
                                                                               double_tolerance);
   check_against_gather<TypeParam, ArtificialAndLaminarViscosity<Kokkos::HostSpace>, double>(
       "artificial and laminar", double_tolerance);
+  check_against_gather<TypeParam, LaminarViscosity<Kokkos::HostSpace>, double>(
+      "laminar, free-slip walls", double_tolerance, 0);
+}
+
+// A free-slip wall (solid coupling 0, docs/walls.md) exerts no viscous stress: with no pressure
+// anywhere the laminar accelerations equal those of the same state with the solids left out of
+// the sums, bit for bit (each solid pair then adds an exact zero), in both loops; a no-slip wall
+// drags the sheared fluid next to it.
+TYPED_TEST(SymmetricFluidForcesTest, FreeSlipWallsExertNoViscousStress) {
+  std::mt19937 rng(47);
+  Configuration c = make_configuration(1.0 / 64, true, rng);
+  for (std::size_t k = 0; k < c.state.size(); ++k) c.state.p(k) = 0;
+  using Laminar = LaminarViscosity<Kokkos::HostSpace>;
+  for (const bool symmetric : {false, true}) {
+    SCOPED_TRACE(symmetric ? "sweep" : "gather");
+    const Accelerations free_slip = accelerations<TypeParam, Laminar, double>(c, true, symmetric, 0);
+    const Accelerations no_walls = accelerations<TypeParam, Laminar, double>(c, false, symmetric, 1);
+    const Accelerations no_slip = accelerations<TypeParam, Laminar, double>(c, true, symmetric, 1);
+    EXPECT_EQ(free_slip.ax, no_walls.ax);
+    EXPECT_EQ(free_slip.ay, no_walls.ay);
+    // The walls' drag: of the order of the fluid's own viscous accelerations (the walls move at
+    // 0.02 m/s under fluid at +-0.1 m/s); a tenth of their largest is far above round-off.
+    double drag = 0, laminar = 0;
+    for (std::size_t k = 0; k < no_slip.ax.size(); ++k) {
+      drag = std::max(drag, std::fabs(no_slip.ax[k] - free_slip.ax[k]));
+      if (c.state.kind(k) == 0) laminar = std::max(laminar, std::fabs(no_walls.ax[k] - 0.5));
+    }
+    EXPECT_GT(laminar, 0.0);
+    EXPECT_GT(drag, 0.1 * laminar);
+  }
 }
 
 TYPED_TEST(SymmetricFluidForcesTest, MatchesTheGatherLoopInFloat) {

@@ -418,6 +418,11 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.artificial_beta, b.artificial_beta);
   EXPECT_EQ(a.laminar_viscosity, b.laminar_viscosity);
   EXPECT_EQ(a.density_from_fluid_only, b.density_from_fluid_only);
+  EXPECT_EQ(a.boundary.model, b.boundary.model);
+  EXPECT_EQ(a.boundary.viscous, b.boundary.viscous);
+  EXPECT_EQ(a.repulsive_wall.enabled, b.repulsive_wall.enabled);
+  EXPECT_EQ(a.interfacial.enabled, b.interfacial.enabled);
+  EXPECT_EQ(a.interfacial.form, b.interfacial.form);
   EXPECT_EQ(a.snapshot_interval, b.snapshot_interval);
   EXPECT_EQ(a.series_interval, b.series_interval);
   ASSERT_EQ(a.materials.size(), b.materials.size());
@@ -486,6 +491,42 @@ TEST(SceneReader, DescriptionReadsBackToTheSameScene) {
                            "density_summation = \"all\"", "velocity = [0.0, 0.0]"})
     EXPECT_NE(described.find(line), std::string::npos) << line << "\n" << described;
   expect_same_scene(minimal, parse_scene(described, "minimal.toml"));
+}
+
+// What runs is what the record says (run.toml's `parameters` is describe_scene): a model implied by
+// other tables is spelled out, and so is the density summation it forces.
+TEST(SceneReader, DescriptionRecordsTheEffectiveWallPhysics) {
+  const std::string repulsive = std::string(minimal_scene) + "[repulsive_wall]\nstrength = 3.0\n";
+  const Scene r = parse_scene(repulsive, "repulsive.toml");
+  EXPECT_EQ(r.boundary.model, WallModel::repulsive);
+  EXPECT_EQ(r.boundary.viscous, WallViscous::free_slip);
+  EXPECT_TRUE(r.density_from_fluid_only);
+  const std::string text = describe_scene(r);
+  for (const char* line : {"[boundary]\nmodel = \"repulsive\"\nviscous = \"free_slip\"",
+                           "density_summation = \"fluid_only\""})
+    EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+  expect_same_scene(r, parse_scene(text, "repulsive.toml"));
+
+  const Scene d = parse_scene(minimal_scene, "minimal.toml");
+  EXPECT_EQ(d.boundary.model, WallModel::dynamic);
+  EXPECT_EQ(d.boundary.viscous, WallViscous::no_slip);
+
+  const Scene e = parse_scene(std::string(minimal_scene) +
+                                  "[boundary]\nmodel = \"extrapolated\"\nviscous = \"free_slip\"\n"
+                                  "[repulsive_wall]\nstrength = 3.0\nrange = 0.045\n"
+                                  "[interfacial_viscosity]\neta = 0.002\ncutoff = 0.2\n"
+                                  "form = \"smooth\"\n",
+                              "extrapolated.toml");
+  EXPECT_EQ(e.boundary.model, WallModel::extrapolated);
+  EXPECT_EQ(e.boundary.viscous, WallViscous::free_slip);
+  EXPECT_FALSE(e.density_from_fluid_only);
+  EXPECT_TRUE(e.repulsive_wall.enabled);  // the guard
+  EXPECT_EQ(e.interfacial.form, InterfacialForm::smooth);
+  const std::string described = describe_scene(e);
+  for (const char* line : {"model = \"extrapolated\"", "density_summation = \"all\"",
+                           "form = \"smooth\""})
+    EXPECT_NE(described.find(line), std::string::npos) << line << "\n" << described;
+  expect_same_scene(e, parse_scene(described, "extrapolated.toml"));
 }
 
 // Every shipped case reads, builds and describes itself.

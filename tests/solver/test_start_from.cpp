@@ -77,13 +77,14 @@ TYPED_TEST(StartFromTest, BranchIsTheUninterruptedRunBitForBit) {
 TYPED_TEST(StartFromTest, ProbesReadTheInitialRightAngle) {
   const Scene scene = short_tube();
   const auto columns = series_columns(scene);
-  ASSERT_EQ(columns.size(), 7u + 8u);
+  ASSERT_EQ(columns.size(), 7u + 8u + 3u);  // two contact-angle probes, one velocity profile
   EXPECT_EQ(columns[7], "theta_left");
   EXPECT_EQ(columns[14], "fit_points_right");
+  EXPECT_EQ(columns[15], "u_wall_tube");
   const ContactAngleSeries probes(scene);
   std::vector<double> row;
   probes.append(build_particles(scene), row);
-  ASSERT_EQ(row.size(), 8u);
+  ASSERT_EQ(row.size(), 11u);
   std::printf("initial angles: left %.4f right %.4f degrees\n", row[0], row[4]);
   EXPECT_GT(row[3], 0);
   EXPECT_GT(row[7], 0);

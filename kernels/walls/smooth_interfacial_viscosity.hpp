@@ -1,0 +1,101 @@
+#pragma once
+// The interfacial viscous force in a form smooth in the solid neighbours (docs/walls.md):
+//
+//   F_l = -2 eta* N_c sum_s w_ls (v_l - v_s) / max(S_l, S_c),   S_l = sum_s w_ls,
+//   w_ls = (1 - q)^4 (1 + 4 q), q = r_ls / L0^S < 1 (Wendland C2),
+//
+// where N_c is the method's per-pair count for a liquid particle in contact with a flat solid
+// (one spacing off its first row, averaged over the lattice phase) and S_c the smallest weight sum
+// of that particle over the phase. A particle in contact, or closer, takes the method's mean force
+// -2 eta* N_c (v_l - v_s)
+// with the solids' velocity kernel-averaged, whatever its place along the lattice or its exact
+// stand-off; one further off takes a share S_l / S_c of it, falling continuously to zero at
+// L0^S. So the force per unit wall length is 2 eta* N_c / L0 times the slip, set by eta* and L0^S
+// alone, and the per-pair form's jumps (a partner entering or leaving the cut-off) are gone.
+#include "forces/partner_data.hpp"
+#include "neighbours/pair_loop.hpp"
+
+#include <cmath>
+
+namespace capsph {
+
+// The Wendland C2 weight of q = r / L0^S (0 for q >= 1).
+template <class S>
+KOKKOS_FORCEINLINE_FUNCTION S interfacial_weight(const S q) {
+  const S t = q < 1 ? 1 - q : S(0), t2 = t * t;
+  return t2 * t2 * (1 + 4 * q);
+}
+
+// N_c and S_c of a cut-off (in units of L0) for a particle one spacing off a flat solid lattice:
+// the count of solid sites within the cut-off averaged over the particle's place along the
+// lattice, and the smallest sum of their weights over that place (so that every particle one
+// spacing off, or closer, counts as in contact).
+struct InterfacialContact {
+  double count = 0, weight = 0;
+};
+inline InterfacialContact interfacial_contact(const double cutoff_in_spacings) {
+  const double R = cutoff_in_spacings;
+  InterfacialContact c;
+  // A row at distance z holds, on average over the phase, as many sites within R as its chord is
+  // long: 2 sqrt(R^2 - z^2).
+  for (double z = 1; z < R; z += 1) c.count += 2 * std::sqrt(R * R - z * z);
+  constexpr int phases = 64;  // over half a spacing: the lattice is symmetric about phase 1/2
+  const int reach = static_cast<int>(R) + 2;
+  c.weight = 1e300;
+  for (int f = 0; f <= phases; ++f) {
+    const double phase = 0.5 * f / phases;
+    double weight = 0;
+    for (int row = 0; row < reach; ++row)
+      for (int k = -reach; k <= reach; ++k) {
+        const double dx = k + phase, dz = 1.0 + row;
+        weight += interfacial_weight(std::sqrt(dx * dx + dz * dz) / R);
+      }
+    c.weight = std::fmin(c.weight, weight);
+  }
+  return c;
+}
+
+template <class MemorySpace>
+struct SmoothInterfacialViscosity {
+  using ConstRealView = Kokkos::View<const Real*, MemorySpace>;
+
+  CellListView<MemorySpace> cells;
+  PartnerData<MemorySpace> partners;  // the fluid flag
+  ConstRealView x, y, vx, vy, mass;
+  Kokkos::View<Real*, MemorySpace> ax, ay;
+  Real eta, cutoff;
+  Real contact_count, contact_weight;  // N_c and S_c (interfacial_contact)
+
+  struct Sum : LaneWalk<Sum> {
+    using Index = LaneIndex<Real>;
+    const SmoothInterfacialViscosity& f;
+    Real xi, yi, vxi, vyi;
+    Real cutoff2, inv_cutoff;
+    Real lane_w[simd_lanes] = {}, lane_wx[simd_lanes] = {}, lane_wy[simd_lanes] = {};
+
+    KOKKOS_FORCEINLINE_FUNCTION void term(const Index j, const int lane, const bool valid) {
+      const Separation<Real> d = separation<Real>(*this, xi, yi, f.x, f.y, j);
+      const Real solid = 1 - f.partners.fluid(j);
+      const Real w = one_if<Real>(valid & (d.r2 < cutoff2)) * solid *
+                     interfacial_weight(math::sqrt(d.r2) * inv_cutoff);
+      lane_w[lane] += w;
+      lane_wx[lane] += w * (vxi - f.vx(j));
+      lane_wy[lane] += w * (vyi - f.vy(j));
+    }
+  };
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    if (partners.fluid(i) == 0) return;
+    Sum sum{{static_cast<int>(x.extent(0))}, *this, x(i), y(i), vx(i), vy(i), cutoff * cutoff,
+            1 / cutoff};
+    for_each_candidate_range(cells, x(i), y(i), cutoff, sum);
+    const Real weight = sum_lanes(sum.lane_w);
+    if (!(weight > 0)) return;
+    const Real norm = weight > contact_weight ? weight : contact_weight;
+    const Real factor = -2 * eta * contact_count / (norm * mass(i));
+    ax(i) += factor * sum_lanes(sum.lane_wx);
+    ay(i) += factor * sum_lanes(sum.lane_wy);
+  }
+};
+
+}  // namespace capsph
