@@ -88,12 +88,12 @@ def theta_vs_ca(runs, figures):
     for direction, marker in (("advancing", "^"), ("receding", "v")):
         for interfacial, fill in (("1", "full"), ("0", "none")):
             sel = [r for r in runs if r["direction"] == direction and r["interfacial"] == interfacial
-                   and r["quasi_static"] == "0" and number(r["ca"]) > 0]
+                   and r.get("rest", "0") == "0" and number(r["ca"]) > 0]
             if not sel:
                 continue
             ca = [number(r["ca"]) for r in sel]
             th = [number(r["theta_d_mean"]) for r in sel]
-            err = [number(r["theta_d_std"]) for r in sel]
+            err = [number(r["theta_d_err"]) for r in sel]
             label = f"{direction}, {'with' if interfacial == '1' else 'without'} eta*"
             ax.errorbar(ca, th, yerr=err, fmt=marker, fillstyle=fill, capsize=2, label=label)
     ax.set_xscale("log")
@@ -113,14 +113,21 @@ def fit_figure(runs, fits, direction, figures):
             continue
         theta_s = math.radians(number(fit["theta_s"]))
         sel = [r for r in runs if r["direction"] == direction and r["interfacial"] == interfacial
-               and r["quasi_static"] == "0" and r["steady"] == "1"]
+               and r.get("rest", "0") == "0" and r["steady"] == "1"]
         ca = np.array([number(r["ca"]) for r in sel])
-        y = np.array([abs(math.cos(theta_s) - math.cos(math.radians(number(r["theta_d_mean"]))))
+        # Signed as the fit: cos theta_s - cos theta_d advancing, its negative receding; points on
+        # the wrong side of theta_s (y <= 0) are drawn at the axis' bottom as crosses.
+        sign = 1 if direction == "advancing" else -1
+        y = np.array([sign * (math.cos(theta_s) - math.cos(math.radians(number(r["theta_d_mean"]))))
                       for r in sel])
         keep = (ca > 0) & (y > 0) & np.isfinite(ca) & np.isfinite(y)
         word = "with" if interfacial == "1" else "without"
         if keep.any():
             ax.plot(ca[keep], y[keep], marker, fillstyle="none", label=f"{word} eta*")
+        wrong = (ca > 0) & np.isfinite(y) & (y <= 0)
+        if wrong.any() and keep.any():
+            ax.plot(ca[wrong], np.full(wrong.sum(), y[keep].min() / 3), "x",
+                    label=f"{word} eta*: wrong side of theta_s, left out")
         A, B = number(fit["A"]), number(fit["B"])
         if keep.sum() >= 2 and math.isfinite(A) and math.isfinite(B):
             xs = np.geomspace(ca[keep].min(), ca[keep].max(), 50)
@@ -129,7 +136,8 @@ def fit_figure(runs, fits, direction, figures):
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("Ca")
-    ax.set_ylabel("|cos theta_s - cos theta_d|")
+    ax.set_ylabel("cos theta_s - cos theta_d" if direction == "advancing"
+                  else "cos theta_d - cos theta_s")
     ax.set_title(direction)
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=8)
@@ -138,8 +146,12 @@ def fit_figure(runs, fits, direction, figures):
 
 
 def tube_snapshot(out, runs, figures):
-    """Last snapshot of the slowest advancing run (or any run that has snapshots)."""
+    """The last snapshot of the slowest advancing run (or any run with snapshots), drawn as
+    discs of the lattice spacing, whole and zoomed into the left wall's contact line and its
+    corner with the substrate (scripts/render_particles.py), coloured by kind and pressure."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import h5py
+    import render_particles
 
     candidates = sorted(runs, key=lambda r: (r["quasi_static"], r["direction"] != "advancing",
                                              number(r["substrate_speed"])))
@@ -148,21 +160,20 @@ def tube_snapshot(out, runs, figures):
         if not snaps:
             continue
         with h5py.File(snaps[-1], "r") as f:
-            x, y = f["fields/x"][:], f["fields/y"][:]
-            kind, material = f["fields/kind"][:], f["fields/material"][:]
-            time = float(f.attrs["time"])
-        fig, ax = plt.subplots(figsize=(4.5, 7))
-        for k, m in sorted(set(zip(kind.tolist(), material.tolist()))):
-            sel = (kind == k) & (material == m)
-            ax.scatter(x[sel] * 1e3, y[sel] * 1e3, s=2,
-                       label=f"{'fluid' if k == 0 else 'solid'}, material {m}")
-        ax.set_aspect("equal")
-        ax.set_xlabel("x (mm)")
-        ax.set_ylabel("y (mm)")
-        ax.set_title(f"{r['run']}, t = {time * 1e3:.2f} ms")
-        ax.legend(fontsize=7, markerscale=4)
-        fig.tight_layout()
-        save(fig, os.path.join(figures, "tube_snapshot.png"))
+            x, y, kind = f["fields/x"][:], f["fields/y"][:], f["fields/kind"][:]
+            spacing = render_particles.spacing_of(f)
+        fluid = kind == 0
+        # The left wall face is the fluid's leftmost extent; the contact line its highest point
+        # there; the corner its lowest.
+        x_face = x[fluid].min() - 0.5 * spacing
+        near = fluid & (x < x_face + 3 * spacing)
+        top, bottom = y[near].max(), y[near].min()
+        half = 8 * spacing
+        windows = [(x_face - 4 * spacing, x_face + 2 * half - 4 * spacing, top - half, top + half),
+                   (x_face - 4 * spacing, x_face + 2 * half - 4 * spacing, bottom - half,
+                    bottom + half)]
+        render_particles.draw(snaps[-1], os.path.join(figures, "tube_snapshot.png"), windows,
+                              ("kind", "p"), title=f"{r['run']}: the last snapshot")
         return
 
 

@@ -65,6 +65,7 @@ int study_command(const StudyArguments& args, const std::string& command_line, s
                    : config.jobs > 0 ? config.jobs
                                      : default_jobs(config.threads);
   const std::vector<StudyRun> runs = plan_study(config);
+  const std::vector<std::string> warnings = study_protocol_warnings(config);
   std::vector<std::string> parameters;
   std::string scene_text, scene_name;
   for (const StudyRun& r : runs) {
@@ -80,8 +81,9 @@ int study_command(const StudyArguments& args, const std::string& command_line, s
     out << "capsph study " << config.name << ": " << args.study_file << " and its "
         << runs.size() + 1 << " scenes read; runs (relax to t = " << config.relax << " s first):\n";
     for (const StudyRun& r : runs)
-      out << "  " << r.name << ": moves " << r.motion_start << "-" << r.motion_stop
-          << " s, ends at " << r.end << " s\n";
+      out << "  " << r.name << ": " << (r.rest ? "at rest " : "moves ") << r.motion_start << "-"
+          << r.motion_stop << " s, ends at " << r.end << " s\n";
+    for (const std::string& w : warnings) out << "protocol: " << w << "\n";
     return 0;
   }
   const fs::path out_dir =
@@ -117,14 +119,8 @@ int study_command(const StudyArguments& args, const std::string& command_line, s
     out << "  relaxed in " << static_cast<long>(o.wall_seconds + 0.5) << " s\n";
     relaxed_anew = true;
   }
-  double relaxed_angle = 0;
-  {
-    const ProbeSeries s =
-        probe_series(read_series((relax_dir / "series.csv").string()), config.probes);
-    relaxed_angle = window_statistics(s.time, s.theta, config.relax * (1 - config.steady_window),
-                                      config.relax, config.steady_tolerance)
-                        .mean;
-  }
+  const RelaxedAngle relaxed =
+      analyse_relaxation(read_series((relax_dir / "series.csv").string()), config);
 
   std::vector<StudyRunResult> results(runs.size());
   std::vector<ChildJob> jobs_to_run;
@@ -190,13 +186,13 @@ int study_command(const StudyArguments& args, const std::string& command_line, s
     try {
       res.measured = analyse_run(read_series((runs_dir / res.run.name / "series.csv").string()),
                                  res.run, config);
-      res.measured.theta_static = relaxed_angle;  // the shared rest state's
+      res.measured.theta_static = relaxed.theta.mean;  // the shared rest state's
     } catch (const SeriesError& e) {
       res.measured.note = e.what();
     }
   }
 
-  const std::vector<StudyFit> fits = fit_study(results, config);
+  const std::vector<StudyFit> fits = fit_study(results, config, relaxed);
   StudyTiming timing;
   timing.jobs = jobs;
   timing.max_parallel = report.max_parallel;
@@ -212,8 +208,8 @@ int study_command(const StudyArguments& args, const std::string& command_line, s
   info.backend = args.backend.empty() ? backend_name(available_backends().front()) : args.backend;
   info.threads = config.threads;
   info.command_line = command_line;
-  write_study_report(out_dir, results, fits, config, timing, info);
-  out << study_summary(results, fits, config, timing);
+  write_study_report(out_dir, results, fits, config, timing, info, warnings);
+  out << study_summary(results, fits, config, timing, warnings);
   out << "written: " << (out_dir / "study.csv").string() << ", " << (out_dir / "fits.csv").string()
       << ", " << (out_dir / "summary.txt").string() << "\n";
 

@@ -1,7 +1,7 @@
 #include "study/run_analysis.hpp"
 
-
 #include <cmath>
+#include <limits>
 
 namespace capsph {
 
@@ -32,6 +32,45 @@ ProbeSeries probe_series(const SeriesTable& series, const std::vector<std::strin
   return out;
 }
 
+double block_standard_error(const std::vector<double>& t, const std::vector<double>& value,
+                            double begin, double end, int blocks) {
+  std::vector<double> inside;
+  for (std::size_t i = 0; i < t.size() && i < value.size(); ++i)
+    if (t[i] >= begin && t[i] <= end && std::isfinite(value[i])) inside.push_back(value[i]);
+  const std::size_t per_block = inside.size() / static_cast<std::size_t>(blocks);
+  if (blocks < 2 || per_block < 2) return 0;
+  std::vector<double> means;
+  for (int b = 0; b < blocks; ++b) {
+    double sum = 0;
+    for (std::size_t k = 0; k < per_block; ++k) sum += inside[b * per_block + k];
+    means.push_back(sum / static_cast<double>(per_block));
+  }
+  double mean = 0;
+  for (double m : means) mean += m;
+  mean /= blocks;
+  double squares = 0;
+  for (double m : means) squares += (m - mean) * (m - mean);
+  return std::sqrt(squares / (blocks - 1) / blocks);
+}
+
+namespace {
+
+// The mean of a column over [begin, end] (NaN if no row).
+double column_mean(const SeriesTable& series, const std::string& name, double begin, double end) {
+  const std::vector<double>& t = series.column("time");
+  const std::vector<double>& v = series.column(name);
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= begin && t[i] <= end && std::isfinite(v[i])) {
+      sum += v[i];
+      ++n;
+    }
+  return n ? sum / n : std::nan("");
+}
+
+}  // namespace
+
 RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
                            const StudyConfig& config) {
   RunMeasurement m;
@@ -42,27 +81,51 @@ RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
     m.note = e.what();
     return m;
   }
-  const double w = config.steady_window, tol = config.steady_tolerance;
-  const WindowStatistics relaxed =
-      window_statistics(s.time, s.theta, run.motion_start * (1 - w), run.motion_start, tol);
-  m.theta_static = relaxed.mean;
-  const double moving = run.motion_stop - run.motion_start;
-  m.theta = window_statistics(s.time, s.theta, run.motion_stop - w * moving, run.motion_stop, tol);
-  const WindowStatistics height = window_statistics(s.time, s.contact_y, m.theta.begin,
-                                                    m.theta.end, tol);
-  m.line_speed = height.slope;
-  if (run.quasi_static)
-    m.theta_rest = window_statistics(s.time, s.theta, run.end - w * (run.end - run.motion_stop),
-                                     run.end, tol);
-  if (relaxed.samples == 0 || m.theta.samples < 3 || (run.quasi_static && m.theta_rest.samples == 0)) {
-    m.note = series.file() + ": too few rows with a measured angle in the windows (relaxed " +
-             std::to_string(relaxed.samples) + ", moving " + std::to_string(m.theta.samples) +
-             (run.quasi_static ? ", hold " + std::to_string(m.theta_rest.samples) : "") +
-             "): lower output.series_interval or widen study.steady.window";
+  const double w = config.window, tol = config.steady_tolerance;
+  if (!run.rest) {
+    m.theta = window_statistics(s.time, s.theta, run.motion_stop - w, run.motion_stop, tol);
+    m.theta_error = block_standard_error(s.time, s.theta, m.theta.begin, m.theta.end);
+    // The line speed over the second half of the constant-speed part of the motion.
+    const double steady_from = run.motion_start + config.ramp;
+    const WindowStatistics height =
+        window_statistics(s.time, s.contact_y, 0.5 * (steady_from + run.motion_stop),
+                          run.motion_stop, tol);
+    m.line_speed = height.slope;
+  }
+  m.theta_end = window_statistics(s.time, s.theta, run.end - w, run.end, tol);
+  m.theta_end_error = block_standard_error(s.time, s.theta, m.theta_end.begin, m.theta_end.end);
+  m.slip_length = std::nan("");
+  if (!config.slip_probe.empty() && !run.rest) {
+    try {
+      m.u_wall = column_mean(series, "u_wall_" + config.slip_probe, m.theta.begin, m.theta.end);
+      m.u_centre = column_mean(series, "u_centre_" + config.slip_probe, m.theta.begin, m.theta.end);
+      const double excess = m.u_centre - m.u_wall;
+      m.slip_length = excess * (m.u_centre >= 0 ? 1 : -1) > 0
+                          ? run.slip_half_width * m.u_wall / (2 * excess)
+                          : std::numeric_limits<double>::infinity();
+    } catch (const SeriesError& e) {
+      m.note = e.what();
+      return m;
+    }
+  }
+  const bool moving_ok = run.rest || m.theta.samples >= 3;
+  if (!moving_ok || m.theta_end.samples == 0) {
+    m.note = series.file() + ": too few rows with a measured angle in the windows (moving " +
+             std::to_string(m.theta.samples) + ", end " + std::to_string(m.theta_end.samples) +
+             "): lower output.series_interval or lengthen study.window";
     return m;
   }
   m.measured = true;
   return m;
+}
+
+RelaxedAngle analyse_relaxation(const SeriesTable& series, const StudyConfig& config) {
+  const ProbeSeries s = probe_series(series, config.probes);
+  RelaxedAngle r;
+  r.theta = window_statistics(s.time, s.theta, config.relax - config.window, config.relax,
+                              config.steady_tolerance);
+  r.error = block_standard_error(s.time, s.theta, r.theta.begin, r.theta.end);
+  return r;
 }
 
 }  // namespace capsph

@@ -1,10 +1,15 @@
 #pragma once
-// What one run of the study measured, from its time series (physics.md section 6):
-//   theta_s  static angle: mean over the last `window` fraction of the relaxation at rest;
-//   theta_d  dynamic angle: mean, spread and steadiness over the last `window` fraction of the
-//            moving phase;
-//   v        contact-line speed: least-squares slope of contact_y over that same window;
-//   theta_rest (quasi-static runs) the angle at rest over the last `window` fraction of the hold.
+// What one run of the study measured, from its time series (physics.md section 6, docs/study.md).
+// Every angle is a mean over a window of the study's `window` seconds, so static, dynamic and
+// quasi-static angles average alike:
+//   theta      the dynamic angle over the last window of the moving phase (with its spread and
+//              steadiness), and its standard error from block averages;
+//   line speed the least-squares slope of the contact height over the second half of the
+//              constant-speed part of the motion (longer than a window: a slow line moves
+//              little in one);
+//   theta_end  the angle over the last window of the run: the hold of a quasi-static run, the
+//              end of a rest branch;
+//   slip       the slip length from the study's velocity-profile probe over the theta window.
 // The run's angle in a row is the mean over the probes, taken only from rows where every probe
 // measured one (fit_points_<probe> > 0), so a probe that drops out does not shift the mean.
 #include "study/series_table.hpp"
@@ -19,10 +24,14 @@ namespace capsph {
 struct RunMeasurement {
   bool measured = false;  // false: `note` says why (missing columns, no row in a window)
   std::string note;
-  double theta_static = 0;      // degrees
-  WindowStatistics theta;       // theta_d over the moving window
+  double theta_static = 0;      // degrees: the shared rest state's (set by the study)
+  WindowStatistics theta;       // theta_d over the last window of the moving phase
+  double theta_error = 0;       // standard error of theta.mean (block averages)
   double line_speed = 0;        // m/s (signed: + up)
-  WindowStatistics theta_rest;  // quasi-static runs: the hold's window
+  WindowStatistics theta_end;   // over the last window of the run
+  double theta_end_error = 0;
+  double u_wall = 0, u_centre = 0;  // mean slip-probe velocities over the theta window (m/s)
+  double slip_length = 0;           // m (inf: a plug; NaN: no slip probe)
 };
 
 // The probe-mean angle and contact height per usable row (rows where every probe measured).
@@ -31,7 +40,20 @@ struct ProbeSeries {
 };
 ProbeSeries probe_series(const SeriesTable& series, const std::vector<std::string>& probes);
 
+// The standard error of the mean of the values in [begin, end], from `blocks` consecutive block
+// means (neighbouring rows of a series are correlated, so the rows' own spread over sqrt(n)
+// would understate it); 0 with fewer than two rows per block.
+double block_standard_error(const std::vector<double>& t, const std::vector<double>& value,
+                            double begin, double end, int blocks = 4);
+
 RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
                            const StudyConfig& config);
+
+// The angle of the shared rest state: the last window of the relaxation, and its error.
+struct RelaxedAngle {
+  WindowStatistics theta;
+  double error = 0;
+};
+RelaxedAngle analyse_relaxation(const SeriesTable& series, const StudyConfig& config);
 
 }  // namespace capsph

@@ -72,15 +72,19 @@ void require_distinct(const Table& t, const std::string& key, const std::vector<
 void read_quasi_static(const Table& study, StudyConfig& c) {
   const Table q = study.table("quasi_static", "[study.quasi_static]", {"speed", "travel", "hold"});
   if (!q.present()) return;
+  if (q.has("travel"))
+    q.fail("travel", "removed: the quasi-static run moves the study's travel, like every run "
+                     "(at least 4 lattice spacings); delete this key");
   c.quasi_static.enabled = true;
   c.quasi_static.speed = q.real("speed", Range::positive(), "m/s");
-  c.quasi_static.travel = q.real("travel", Range::positive(), "m");
   c.quasi_static.hold = q.real("hold", Range::positive(), "s");
 }
 
 void read_steady(const Table& study, StudyConfig& c) {
   const Table s = study.table("steady", "[study.steady]", {"window", "tolerance"});
-  c.steady_window = s.real("window", Range::half_open(0, 1), "", c.steady_window);
+  if (s.has("window"))
+    s.fail("window", "moved: [study] window = SECONDS, the length of every averaging window (the "
+                     "same for the static, dynamic and quasi-static angles)");
   c.steady_tolerance = s.real("tolerance", Range::positive(), "degrees", c.steady_tolerance);
 }
 
@@ -92,7 +96,7 @@ StudyConfig interpret(const toml::value& root, const detail::ReadContext& ctx) {
       "study", "[study]",
       {"name", "scene", "jobs", "threads", "probes", "motion", "viscosity", "surface_tension",
        "relax", "ramp", "speeds", "travel", "max_move_time", "directions", "interfacial",
-       "quasi_static", "steady"});
+       "quasi_static", "steady", "window", "slip_probe", "set"});
   if (!study.present()) top.fail("study", "missing: a study file is one [study] table");
 
   c.name = study.string("name", std::filesystem::path(ctx.file).stem().string());
@@ -119,10 +123,19 @@ StudyConfig interpret(const toml::value& root, const detail::ReadContext& ctx) {
   c.speeds = positive_numbers(study, "speeds", "m/s");
   require_distinct(study, "speeds", c.speeds);
   c.travel = study.real("travel", Range::positive(), "m");
-  c.max_move_time = study.real("max_move_time", Range::positive(), "s");
-  if (c.ramp >= c.max_move_time)
-    study.fail("ramp", "expected a ramp shorter than max_move_time (" +
-                           detail::format_real(c.max_move_time) + " s)");
+  if (study.has("max_move_time"))
+    study.fail("max_move_time", "removed: every run moves the substrate `travel` metres (at "
+                                "least 4 lattice spacings), however long that takes; delete it");
+  c.window = study.real("window", Range::positive(), "s");
+  c.slip_probe = study.string("slip_probe", "");
+  if (study.has("set"))
+    c.set = array_of<std::string>(study, "set", "an array of \"key=value\" scene overrides",
+                                  [&](const toml::value& v, const std::string& k) {
+                                    if (!v.is_string() ||
+                                        v.as_string().str.find('=') == std::string::npos)
+                                      fail_element(study, v, k, "a \"key=value\" override");
+                                    return v.as_string().str;
+                                  });
   for (const std::string& d : study.choices("directions", {"advancing", "receding"}))
     c.directions.push_back(d == "advancing" ? StudyDirection::advancing
                                             : StudyDirection::receding);

@@ -12,14 +12,20 @@ namespace capsph {
 enum class StudyDirection { advancing, receding };  // substrate up (+y) / down (-y)
 const char* direction_name(StudyDirection d);
 
-// A slow move over a short distance, then rest: the angle the contact line keeps at rest after
-// advancing or receding (the quasi-static angle theta_s of the fit for that direction).
+// A slow move over the study's travel, then rest: the angle the contact line keeps at rest after
+// advancing or receding (the quasi-static angle theta_s of the fit for that direction), with the
+// rest state's own creep over the same time removed by a rest branch (study_plan.hpp).
 struct QuasiStaticSettings {
   bool enabled = false;
-  double speed = 0;   // m/s
-  double travel = 0;  // m
+  double speed = 0;   // m/s (the protocol: at most max_quasi_static_speed)
   double hold = 0;    // s of rest after the move
 };
+
+// The slowest substrate a quasi-static run may use (m/s): 0.3 mm/s.
+inline constexpr double max_quasi_static_speed = 3e-4;
+// Every run moves the contact line at least this many lattice spacings, so that pinning at the
+// scale of the solid lattice can show.
+inline constexpr double min_travel_spacings = 4;
 
 struct StudyConfig {
   std::string file;        // the study file, as given
@@ -34,12 +40,13 @@ struct StudyConfig {
   double relax = 0;            // s at rest before the substrate moves
   double ramp = 0;             // s, linear ramp of the substrate velocity
   std::vector<double> speeds;  // m/s, substrate speed magnitudes
-  double travel = 0;           // m of substrate travel per run ...
-  double max_move_time = 0;    // ... but at most this long (s)
+  double travel = 0;           // m of substrate travel of every run (>= min_travel_spacings L0)
   std::vector<StudyDirection> directions;
   std::vector<bool> interfacial;  // with (true) / without (false) the interfacial viscous force
   QuasiStaticSettings quasi_static;
-  double steady_window = 0.3;     // fraction of a phase, at its end, that is averaged
+  std::string slip_probe;         // a [[velocity_profile]] probe: the slip length per run
+  std::vector<std::string> set;   // --set overrides of the scene for every run and the relaxation
+  double window = 0;              // s: every angle is the mean over a window this long
   double steady_tolerance = 2.0;  // degrees: allowed change of the linear trend over the window
 };
 

@@ -14,6 +14,13 @@ namespace {
   throw make_scene_error(SourceLocation{c.file, 0, "study." + key}, what);
 }
 
+// A number for a message, in 4 significant digits.
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", v);
+  return text;
+}
+
 // Speeds in names: 3 significant digits ("v0.002", "v2e-05") are unique for any sensible list;
 // a clash is reported rather than silently sharing a directory.
 std::string speed_label(double v) {
@@ -22,28 +29,33 @@ std::string speed_label(double v) {
   return text;
 }
 
+// The moving phase of a run at `speed`: the travel at full speed plus half the ramp.
+double moving_time(const StudyConfig& c, double speed) {
+  return std::fmax(c.travel / speed + 0.5 * c.ramp, c.ramp);
+}
+
 StudyRun make_run(const StudyConfig& c, StudyDirection d, bool interfacial, double speed,
-                  double travel, bool quasi_static, bool scene_has_interfacial) {
+                  bool quasi_static, bool scene_has_interfacial) {
   StudyRun r;
   r.direction = d;
   r.interfacial = interfacial;
   r.quasi_static = quasi_static;
   r.speed = speed;
   r.motion_start = c.relax;
-  const double move = std::fmin(travel / speed + 0.5 * c.ramp, c.max_move_time);
-  r.motion_stop = c.relax + std::fmax(move, c.ramp);
+  r.motion_stop = c.relax + moving_time(c, speed);
   r.end = r.motion_stop + (quasi_static ? c.quasi_static.hold : 0.0);
   r.name = std::string(direction_name(d)) + (interfacial ? "_eta_" : "_noeta_") +
            (quasi_static ? std::string("quasi_static") : speed_label(speed));
   const double vy = d == StudyDirection::advancing ? speed : -speed;
   const std::string m = "motion[" + std::to_string(c.motion) + "].";
-  r.overrides = {
-      m + "velocity=[0.0, " + toml_float(vy) + "]",
-      m + "start=" + toml_float(r.motion_start),
-      m + "ramp=" + toml_float(c.ramp),
-      m + "stop=" + toml_float(r.motion_stop),
-      "time.end=" + toml_float(r.end),
-  };
+  r.overrides = c.set;
+  r.overrides.insert(r.overrides.end(), {
+                                            m + "velocity=[0.0, " + toml_float(vy) + "]",
+                                            m + "start=" + toml_float(r.motion_start),
+                                            m + "ramp=" + toml_float(c.ramp),
+                                            m + "stop=" + toml_float(r.motion_stop),
+                                            "time.end=" + toml_float(r.end),
+                                        });
   // Switching the table off removes the force's loop entirely (not just eta = 0). A scene
   // without the table has no force to switch off (and an added table would lack eta, cutoff).
   if (scene_has_interfacial)
@@ -55,7 +67,7 @@ StudyRun make_run(const StudyConfig& c, StudyDirection d, bool interfacial, doub
 }  // namespace
 
 std::vector<StudyRun> plan_study(const StudyConfig& c) {
-  const Scene scene = read_scene(c.scene);
+  const Scene scene = read_scene(c.scene, c.set);
   if (static_cast<std::size_t>(c.motion) >= scene.motions.size())
     fail(c, "motion", "expected an index into the " + std::to_string(scene.motions.size()) +
                           " [[motion]] table(s) of " + c.scene + ", got " +
@@ -82,15 +94,51 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
                          toml_float(scene.relax_time) + " s, after the substrate starts moving at "
                          "relax = " + toml_float(c.relax) + " s");
 
+  double half_width = 0;
+  if (!c.slip_probe.empty()) {
+    bool found = false;
+    for (const VelocityProfileProbe& p : scene.velocity_profile_probes)
+      if (p.name == c.slip_probe) {
+        found = true;
+        half_width = 0.5 * (p.face_hi - p.face_lo);
+      }
+    if (!found)
+      fail(c, "slip_probe", "no [[velocity_profile]] probe named '" + c.slip_probe + "' in " +
+                                c.scene);
+  }
+  // Every window must fit the phase it averages: the relaxation, the constant-speed part of the
+  // fastest run, the hold.
+  double fastest = 0;
+  for (double v : c.speeds) fastest = std::fmax(fastest, v);
+  if (c.quasi_static.enabled) fastest = std::fmax(fastest, c.quasi_static.speed);
+  const double shortest = std::fmin(c.relax, moving_time(c, fastest) - c.ramp);
+  if (c.window > shortest || (c.quasi_static.enabled && c.window > c.quasi_static.hold))
+    fail(c, "window", "expected a window (" + toml_float(c.window) + " s) no longer than the "
+                      "relaxation, the constant-speed part of the fastest run (" +
+                      toml_float(moving_time(c, fastest) - c.ramp) + " s) and the hold");
+
   const bool has_interfacial = scene.interfacial.cutoff > 0;
   std::vector<StudyRun> runs;
   for (StudyDirection d : c.directions)
     for (bool with : c.interfacial) {
       if (c.quasi_static.enabled)
-        runs.push_back(make_run(c, d, with, c.quasi_static.speed, c.quasi_static.travel, true,
-                                has_interfacial));
-      for (double v : c.speeds) runs.push_back(make_run(c, d, with, v, c.travel, false, has_interfacial));
+        runs.push_back(make_run(c, d, with, c.quasi_static.speed, true, has_interfacial));
+      for (double v : c.speeds) runs.push_back(make_run(c, d, with, v, false, has_interfacial));
     }
+  // The rest branches: the substrate still for as long as a quasi-static run lasts.
+  if (c.quasi_static.enabled)
+    for (bool with : c.interfacial) {
+      StudyRun r = make_run(c, c.directions.front(), with, c.quasi_static.speed, true,
+                            has_interfacial);
+      r.quasi_static = false;
+      r.rest = true;
+      r.speed = 0;
+      r.motion_stop = r.motion_start;
+      r.name = std::string("rest") + (with ? "_eta" : "_noeta");
+      r.overrides[c.set.size()] = "motion[" + std::to_string(c.motion) + "].velocity=[0.0, 0.0]";
+      runs.push_back(r);
+    }
+  for (StudyRun& r : runs) r.slip_half_width = half_width;
   for (std::size_t i = 0; i < runs.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (runs[i].name == runs[j].name)
@@ -99,12 +147,42 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
   return runs;
 }
 
+std::vector<std::string> study_protocol_warnings(const StudyConfig& c) {
+  const Scene scene = read_scene(c.scene, c.set);
+  std::vector<std::string> out;
+  if (c.travel < min_travel_spacings * scene.spacing * (1 - 1e-9))
+    out.push_back("study.travel = " + short_number(c.travel) + " m is under " +
+                  short_number(min_travel_spacings) + " lattice spacings (" +
+                  short_number(min_travel_spacings * scene.spacing) +
+                  " m): pinning on the solid lattice cannot show");
+  if (!c.quasi_static.enabled)
+    out.push_back("no [study.quasi_static]: theta_s is the relaxed angle, and no hysteresis is "
+                  "measured");
+  else if (c.quasi_static.speed > max_quasi_static_speed)
+    out.push_back("study.quasi_static.speed = " + short_number(c.quasi_static.speed) +
+                  " m/s is above " + short_number(max_quasi_static_speed) +
+                  " m/s: the angle after that move is not a quasi-static one");
+  double lo = 1e300, hi = 0;
+  for (double v : c.speeds) {
+    lo = std::fmin(lo, v);
+    hi = std::fmax(hi, v);
+  }
+  if (c.quasi_static.enabled) lo = std::fmin(lo, c.quasi_static.speed);
+  if (hi < 100 * lo * (1 - 1e-9))
+    out.push_back("the speeds span " + short_number(std::log10(hi / lo)) +
+                  " decades (" + short_number(lo) + "-" + short_number(hi) +
+                  " m/s): B is fitted from less than two decades of Ca");
+  return out;
+}
+
 StudyRun plan_relaxation(const StudyConfig& c) {
+  // The study's own overrides too: they may change the physics of the rest state.
   StudyRun r;
   r.name = "relax";
   r.motion_start = r.motion_stop = r.end = c.relax;
   const std::string m = "motion[" + std::to_string(c.motion) + "].";
-  r.overrides = {m + "velocity=[0.0, 0.0]", "time.end=" + toml_float(c.relax)};
+  r.overrides = c.set;
+  r.overrides.insert(r.overrides.end(), {m + "velocity=[0.0, 0.0]", "time.end=" + toml_float(c.relax)});
   return r;
 }
 

@@ -29,14 +29,31 @@ struct StudyRunResult {
 struct StudyFit {
   StudyDirection direction = StudyDirection::advancing;
   bool interfacial = true;
-  double theta_s = 0;          // degrees, the reference angle of |cos theta_s - cos theta_d|
-  std::string theta_s_source;  // "quasi_static" or "relaxed" (mean static angle of the runs)
+  double theta_s = 0;          // degrees, the reference angle theta_s of the fit
+  double theta_s_error = 0;    // its standard error (the windows' errors in quadrature)
+  std::string theta_s_source;  // "quasi_static" (creep-corrected) or "relaxed"
+  double creep = 0;            // degrees the rest branch drifted over the quasi-static run
   PowerLawFit fit;
+  std::vector<std::string> wrong_side;  // runs with theta_d on the wrong side of theta_s
 };
 
-// One fit per (direction, with/without) of the study, over its steady, measured runs.
+// One fit per (direction, with/without) of the study over its steady, measured moving runs
+// (the speeds and the quasi-static run's moving phase): sign (cos theta_s - cos theta_d) =
+// A Ca^B, sign +1 advancing and -1 receding, so a point on the wrong side of theta_s is left out
+// (and named) instead of entering through an absolute value. theta_s is the quasi-static run's
+// angle after its hold minus the rest branch's drift over the same time (theta_end of the rest
+// branch minus the relaxed angle), or the relaxed angle without a quasi-static run.
 std::vector<StudyFit> fit_study(const std::vector<StudyRunResult>& results,
-                                const StudyConfig& config);
+                                const StudyConfig& config, const RelaxedAngle& relaxed);
+
+// Advancing minus receding theta_s for one with/without setting, with its error; valid when
+// both directions have a quasi-static angle.
+struct Hysteresis {
+  bool interfacial = true;
+  bool valid = false;
+  double degrees = 0, error = 0;
+};
+std::vector<Hysteresis> hysteresis_of(const std::vector<StudyFit>& fits);
 
 // The study's settings as TOML (recorded as the `parameters` entry of every file).
 std::string describe_study(const StudyConfig& config);
@@ -51,14 +68,16 @@ struct StudyTiming {
 std::string study_csv(const std::vector<StudyRunResult>& results, const StudyConfig& config,
                       const RunInfo& info);
 std::string fits_csv(const std::vector<StudyFit>& fits, const RunInfo& info);
+// warnings: study_protocol_warnings(), repeated at the end of the summary.
 std::string study_summary(const std::vector<StudyRunResult>& results,
                           const std::vector<StudyFit>& fits, const StudyConfig& config,
-                          const StudyTiming& timing);
+                          const StudyTiming& timing, const std::vector<std::string>& warnings);
 
 // Writes study.csv, fits.csv and summary.txt into `out` atomically.
 void write_study_report(const std::filesystem::path& out,
                         const std::vector<StudyRunResult>& results,
                         const std::vector<StudyFit>& fits, const StudyConfig& config,
-                        const StudyTiming& timing, const RunInfo& info);
+                        const StudyTiming& timing, const RunInfo& info,
+                        const std::vector<std::string>& warnings);
 
 }  // namespace capsph

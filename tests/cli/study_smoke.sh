@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# capsph study end to end on a tiny tube (tests/study/smoke_study.toml, 16 runs of ~1 s):
+# capsph study end to end on a tiny tube (tests/study/smoke_study.toml, 18 runs of ~1 s):
 # the study completes, writes study.csv (a row per run), fits.csv (a row per direction with and
 # without eta*) and summary.txt; a second call reruns nothing and draws the figures; a bad study
 # file exits 2 naming the file and key and writes nothing.
@@ -12,16 +12,19 @@ rm -rf "$work" && mkdir -p "$work"
 
 "$capsph" study "$study" --out "$work/out" --jobs 2 --no-figures | tee "$work/first.txt"
 runs=$(grep -vc '^#' "$work/out/study.csv")
-[ "$runs" -eq 17 ] || { echo "study.csv: expected 16 rows and a header, got $runs lines"; exit 1; }
+[ "$runs" -eq 19 ] || { echo "study.csv: expected 18 rows and a header, got $runs lines"; exit 1; }
 fits=$(grep -vc '^#' "$work/out/fits.csv")
 [ "$fits" -eq 5 ] || { echo "fits.csv: expected 4 rows and a header, got $fits lines"; exit 1; }
 grep -q "^# scene_text: |" "$work/out/study.csv"
-grep -q "16 runs ran (0 reused)" "$work/out/summary.txt"
+grep -q "18 runs ran (0 reused)" "$work/out/summary.txt"
+grep -q "^hysteresis with eta\*: theta_s advancing - receding = " "$work/out/summary.txt"
+grep -q "^protocol: study.travel = " "$work/out/summary.txt"
+[ -f "$work/out/runs/rest_eta/log.txt" ]
 [ -f "$work/out/runs/advancing_eta_v0.04/log.txt" ]
 
 # Second call: every run is reused; the figures are drawn when Debian's python3 is there.
 "$capsph" study "$study" --out "$work/out" | tee "$work/second.txt"
-grep -q "0 runs ran (16 reused)" "$work/second.txt"
+grep -q "0 runs ran (18 reused)" "$work/second.txt"
 if /usr/bin/python3 -c "import matplotlib, h5py, numpy" 2>/dev/null; then
   for f in theta_vs_time theta_vs_ca fit_advancing fit_receding tube_snapshot; do
     [ -s "$work/out/figures/$f.png" ] || { echo "missing figure $f.png"; exit 1; }

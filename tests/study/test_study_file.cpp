@@ -23,7 +23,7 @@ surface_tension = 0.073
 relax = 0.01
 speeds = [2e-2, 6e-3, 2e-3]
 travel = 2e-4
-max_move_time = 0.05
+window = 0.004
 directions = ["advancing", "receding"]
 interfacial = [true, false]
 )";
@@ -54,7 +54,7 @@ std::string replace(std::string text, const std::string& from, const std::string
 TEST(StudyFile, ValidFileWithDefaults) {
   capsph::testing::TempDir dir;
   const std::string file =
-      write(dir, valid + "[study.quasi_static]\nspeed = 1e-3\ntravel = 5e-5\nhold = 0.01\n");
+      write(dir, valid + "[study.quasi_static]\nspeed = 2e-4\nhold = 0.01\n");
   const StudyConfig c = read_study_file(file);
   EXPECT_EQ(c.name, "tube_test");
   EXPECT_EQ(c.scene, (dir.path().parent_path() / "cases/tube.toml").lexically_normal().string());
@@ -69,7 +69,11 @@ TEST(StudyFile, ValidFileWithDefaults) {
   EXPECT_EQ(c.ramp, 0.0);
   EXPECT_TRUE(c.quasi_static.enabled);
   EXPECT_EQ(c.quasi_static.hold, 0.01);
-  EXPECT_EQ(c.steady_window, 0.3);
+  EXPECT_EQ(c.quasi_static.speed, 2e-4);
+  EXPECT_EQ(c.travel, 2e-4);
+  EXPECT_EQ(c.window, 0.004);
+  EXPECT_TRUE(c.slip_probe.empty());
+  EXPECT_TRUE(c.set.empty());
   EXPECT_EQ(c.steady_tolerance, 2.0);
 }
 
@@ -109,9 +113,23 @@ TEST(StudyFile, UnknownKeyAndBadTables) {
   const std::string e = error_of(replace(valid, "travel =", "travle = 1\ntravel ="), &path);
   EXPECT_NE(e.find(path + ":9: key 'study.travle': unknown key"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'travel'?"), std::string::npos) << e;
-  const std::string w = error_of(valid + "[study.steady]\nwindow = 1.5\n", &path);
-  EXPECT_NE(w.find(path + ":14: key 'study.steady.window': expected a number in (0, 1]"),
+  const std::string w = error_of(valid + "[study.steady]\nwindow = 0.5\n", &path);
+  EXPECT_NE(w.find(path + ":14: key 'study.steady.window': moved: [study] window = SECONDS"),
             std::string::npos) << w;
+  // The protocol of docs/study.md: no cap on a run's length, the quasi-static travel is the
+  // study's.
+  const std::string cap = error_of(replace(valid, "window =", "max_move_time = 0.01\nwindow ="),
+                                   &path);
+  EXPECT_NE(cap.find(path + ":10: key 'study.max_move_time': removed: every run moves"),
+            std::string::npos) << cap;
+  const std::string qs =
+      error_of(valid + "[study.quasi_static]\nspeed = 2e-4\ntravel = 2e-5\nhold = 0.01\n", &path);
+  EXPECT_NE(qs.find(path + ":15: key 'study.quasi_static.travel': removed"), std::string::npos)
+      << qs;
+  const std::string set = error_of(replace(valid, "window =", "set = [\"time.safety\"]\nwindow ="),
+                                   &path);
+  EXPECT_NE(set.find(path + ":10: key 'study.set[0]': expected a \"key=value\" override"),
+            std::string::npos) << set;
   const std::string none = error_of("[scene]\nname = \"x\"\n", &path);
   EXPECT_NE(none.find(path), std::string::npos) << none;
   EXPECT_NE(none.find("scene"), std::string::npos) << none;
