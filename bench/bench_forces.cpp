@@ -1,19 +1,22 @@
-// Force passes, one physics term at a time, on a state in cell order with its cell list built:
+// Force passes, one physics term at a time, on a state in cell order with its cell list built by
+// kind:
 //
-// - the fluid-force gather loop (kernels/forces/fluid_forces.hpp; with artificial viscosity
-//   also the symmetric sweep of symmetric_fluid_forces.hpp) with the pressure gradient alone, with
-//   Monaghan artificial viscosity (alpha = 0.02, the dam break's) and with artificial plus Morris
-//   laminar viscosity, on the all-fluid lattice (the solver's cells: half a support high, a
-//   quarter wide); density and EOS come from one untimed select_force_evaluation call;
-// - the capillary terms (kernels/forces/capillary_forces.hpp) through select_capillary_evaluation:
-//   the spline pair force, the Monaghan-Kajtar wall and the interfacial viscous force alone, and
-//   the three in one loop as a tube scene runs them, with cases/tube_quick.toml's parameters in
-//   units of L0 (pair range 6 L0, wall range 2h = 2.6 L0, interfacial cut-off 2 L0), on a lattice
-//   whose bottom 6 rows (one pair-force range) are solid, with the grid the solver would make
-//   for the enabled terms (ForceParameters::max_cutoff: 6 L0 with the pair force, else 3.9 L0).
+// - the momentum pair sums of the fluid pairs (kernels/forces/momentum_pairs.hpp) with the
+//   pressure gradient alone, with Monaghan artificial viscosity (alpha = 0.02, the dam break's)
+//   and with artificial plus Morris laminar viscosity, on the all-fluid lattice (the solver's
+//   cells: half a support high, a quarter wide), by the gather (the GPU's) and the symmetric
+//   sweep (the CPU threads'); density and EOS come from one untimed pass of the scene's stages;
+// - the capillary stages (solver/stages/capillary_stages.hpp): the spline pair force, the
+//   Monaghan-Kajtar wall and the interfacial viscous force alone, and the three as a tube scene
+//   runs them, with cases/tube_quick.toml's parameters in units of L0 (pair range 6 L0, wall range
+//   2h = 2.6 L0, interfacial cut-off 2 L0), on a lattice whose bottom 6 rows (one pair-force
+//   range) are solid, with the grid the solver would make for the enabled terms
+//   (ForceParameters::max_cutoff: 6 L0 with the pair force, else 3.9 L0).
 #include "kernel_launch.hpp"
 #include "lattice_setup.hpp"
-#include "solver/force_evaluation.hpp"
+#include "forces/momentum_pairs.hpp"
+#include "solver/force_stages.hpp"
+#include "solver/stages/capillary_stages.hpp"
 
 namespace {
 
@@ -26,10 +29,10 @@ Kokkos::View<MaterialParams*, Space> make_materials() {
   return device_view("capsph::bench::materials", std::vector<MaterialParams>{water, water});
 }
 
-// tube_quick's strengths (N/m): liquid-liquid 3.72e-2, liquid-wall 2.75e-2, wall-wall 0.
+// tube_quick's strengths (N/m): liquid-liquid 3.72e-2, liquid-wall 2.655e-2, wall-wall 0.
 Kokkos::View<Real*, Space> make_pair_strength() {
   return device_view("capsph::bench::pair_strength",
-                     std::vector<Real>{3.72e-2, 2.75e-2, 2.75e-2, 0});
+                     std::vector<Real>{3.72e-2, 2.655e-2, 2.655e-2, 0});
 }
 
 ForceParameters fluid_parameters(const bool artificial, const bool laminar) {
@@ -43,39 +46,50 @@ ForceParameters fluid_parameters(const bool artificial, const bool laminar) {
 }
 
 template <class Viscosity, class S = Real, bool symmetric = false>
-void run_fluid_forces(benchmark::State& st, const ForceParameters& prm) {
+void run_fluid_forces(benchmark::State& st, const ForceParameters& prm, const Viscosity& viscosity) {
   Lattice lat = make_lattice(static_cast<int>(st.range(0)));
   const auto materials = make_materials();
-  const ForceContext<Space> ctx{lat.cells.view(), materials, make_pair_strength(),
-                                make_partner_data<Exec>(materials, lat.state), {}, 0};
-  select_force_evaluation<Exec>(prm)(prm, ctx, lat.state);  // rho and p for the timed pass
+  const auto partners = make_partner_data<Exec>(materials, lat.state);
+  const auto ctx = stage_context(lat, materials, partners, make_pair_strength());
+  for (const auto& stage : make_force_stages<Exec>(prm)) stage->run(ctx);  // rho and p
+  auto& s = lat.state;
+  const MomentumPairs<GaussianKernel, Viscosity, Space, S> pairs{
+      lat.kernel, viscosity, partners, s.x, s.y, s.vx, s.vy, s.rho, s.p, s.mass, s.ax, s.ay};
   run_timed(st, [&] {
+    Kokkos::parallel_for("capsph::body_force", Kokkos::RangePolicy<Exec>(0, s.size()),
+                         BodyForce<Space>{s.ax, s.ay, s.kind, prm.gravity_x, prm.gravity_y});
     if constexpr (symmetric)
-      fluid_forces_symmetric_pass<Viscosity, S>(prm, ctx.cells, ctx.partners, lat.state);
+      sweep_pairs<Exec>("capsph::fluid_forces", pairs, ctx.fluid);
     else
-      fluid_forces_pass<Viscosity, S>(prm, ctx.cells, ctx.partners, lat.state);
+      gather_pairs<Exec>("capsph::fluid_forces", pairs, ctx.fluid, 0, ctx.n_fluid, true);
   });
   set_counters(st, lat.state.size(),
                count_pairs(lat.cells, lat.state, lat.kernel.support(), PairPass::force_pass),
                lat.cells);
 }
 
+const ArtificialViscosity dam_break_viscosity{Real(0.02), 0, Real(1.3) * lattice_spacing};
+
 void fluid_forces_pressure(benchmark::State& st) {
-  run_fluid_forces<NoViscosity>(st, fluid_parameters(false, false));
+  run_fluid_forces(st, fluid_parameters(false, false), NoViscosity{});
 }
 void fluid_forces_artificial(benchmark::State& st) {
-  run_fluid_forces<ArtificialViscosity>(st, fluid_parameters(true, false));
+  run_fluid_forces(st, fluid_parameters(true, false), dam_break_viscosity);
 }
 // The same pass with float pair sums (mixed precision).
 void fluid_forces_artificial_float(benchmark::State& st) {
-  run_fluid_forces<ArtificialViscosity, float>(st, fluid_parameters(true, false));
+  run_fluid_forces<ArtificialViscosity, float>(st, fluid_parameters(true, false),
+                                               dam_break_viscosity);
 }
 // The symmetric row sweep of the same pass (the solver's loop on CPU threads).
 void fluid_forces_artificial_symmetric(benchmark::State& st) {
-  run_fluid_forces<ArtificialViscosity, Real, true>(st, fluid_parameters(true, false));
+  run_fluid_forces<ArtificialViscosity, Real, true>(st, fluid_parameters(true, false),
+                                                    dam_break_viscosity);
 }
 void fluid_forces_artificial_laminar(benchmark::State& st) {
-  run_fluid_forces<ArtificialAndLaminarViscosity<Space>>(st, fluid_parameters(true, true));
+  run_fluid_forces(st, fluid_parameters(true, true),
+                   ArtificialAnd<LaminarViscosity>{dam_break_viscosity,
+                                                   {Real(1.3) * lattice_spacing}});
 }
 
 struct CapillaryTerms {
@@ -98,7 +112,7 @@ ForceParameters capillary_parameters(const CapillaryTerms terms) {
   return prm;
 }
 
-// The capillary loop's cut-off: the largest of the enabled terms' (CapillaryForces::cutoff).
+// The largest cut-off of the enabled capillary terms (the pairs/s counter's).
 Real capillary_cutoff(const ForceParameters& prm) {
   Real c = 0;
   if (prm.pair_shape != PairForceShape::none) c = std::fmax(c, prm.pair_range);
@@ -116,10 +130,14 @@ void run_capillary(benchmark::State& st, const CapillaryTerms terms,
   options.max_cutoff = prm.max_cutoff();
   Lattice lat = make_lattice(static_cast<int>(st.range(0)), options);
   const auto materials = make_materials();
-  const ForceContext<Space> ctx{lat.cells.view(), materials, make_pair_strength(),
-                                make_partner_data<Exec>(materials, lat.state), {}, 0};
-  const auto capillary = select_capillary_evaluation<Exec>(prm);
-  run_timed(st, [&] { capillary(prm, ctx, lat.state); });
+  const auto ctx = stage_context(lat, materials, make_partner_data<Exec>(materials, lat.state),
+                                 make_pair_strength());
+  // The scene's stages after density, EOS and momentum: the capillary ones.
+  ForceStages<Exec> stages = make_force_stages<Exec>(prm);
+  stages.erase(stages.begin(), stages.begin() + 3);
+  run_timed(st, [&] {
+    for (const auto& stage : stages) stage->run(ctx);
+  });
   set_counters(st, lat.state.size(),
                count_pairs(lat.cells, lat.state, capillary_cutoff(prm), PairPass::force_pass),
                lat.cells);

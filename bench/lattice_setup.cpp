@@ -4,6 +4,7 @@
 #include "forces/partner_data.hpp"
 #include "neighbours/pair_loop.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -20,8 +21,9 @@ struct CountingVisitor {
   }
 };
 
+// Over both segments of the list built by kind.
 struct CountPairs {
-  CellListView<Space> cells;
+  CellListView<Space> fluid, solid;
   Kokkos::View<const Real*, Space> x, y;
   Kokkos::View<const int*, Space> kind;
   Real cutoff2;
@@ -29,7 +31,8 @@ struct CountPairs {
   KOKKOS_INLINE_FUNCTION void operator()(const int i, long long& pairs) const {
     if (force_pass && kind(i) != static_cast<int>(ParticleKind::fluid)) return;
     CountingVisitor visit{i, !force_pass};
-    for_each_neighbour(cells, x, y, x(i), y(i), cutoff2, visit);
+    for_each_neighbour(fluid, x, y, x(i), y(i), cutoff2, visit);
+    for_each_neighbour(solid, x, y, x(i), y(i), cutoff2, visit);
     pairs += visit.count;
   }
 };
@@ -66,11 +69,14 @@ Lattice make_lattice(const int count, const LatticeOptions& options) {
       host.id(k) = k;
     }
   deep_copy_state(lattice.state, host);
-  lattice.cells.build(lattice.grid, lattice.state);
+  lattice.n_fluid = side * (side - std::min(side, options.solid_rows));
+  lattice.cells.build_by_kind(lattice.grid, lattice.state);
   if (options.cell_order) {
     lattice.cells.reorder(lattice.state);
-    lattice.cells.build(lattice.grid, lattice.state);
+    lattice.cells.build_by_kind(lattice.grid, lattice.state);
   }
+  lattice.contacts.build(lattice.cells.view(Segment::fluid), lattice.state.x, lattice.state.y,
+                           lattice.n_fluid, static_cast<int>(lattice.state.size()), cutoff);
   return lattice;
 }
 
@@ -79,7 +85,8 @@ long long count_pairs(const CellList<Exec>& cells, const ParticleState<Space>& s
   long long pairs = 0;
   Kokkos::parallel_reduce("capsph::bench::count_pairs",
                           Kokkos::RangePolicy<Exec>(0, static_cast<int>(state.size())),
-                          CountPairs{cells.view(), state.x, state.y, state.kind, cutoff * cutoff,
+                          CountPairs{cells.view(Segment::fluid), cells.view(Segment::solid),
+                                     state.x, state.y, state.kind, cutoff * cutoff,
                                      pass == PairPass::force_pass},
                           pairs);
   return pairs;

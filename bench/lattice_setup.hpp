@@ -4,6 +4,7 @@
 // list, the pair counts behind the pairs/s counter, the counters, the fenced manual-time loop and
 // the N = 1e3 ... 1e6 registration every program uses.
 #include "neighbours/cell_list.hpp"
+#include "neighbours/contact_lists.hpp"
 #include "smoothing/gaussian.hpp"
 
 #include <benchmark/benchmark.h>
@@ -21,12 +22,15 @@ constexpr Real lattice_spacing = 1e-3;  // L0 (m)
 constexpr Real rest_density = 1000;     // kg/m^3
 constexpr int wall_rows = 6;            // solid rows of the capillary lattice: one pair range
 
-// A lattice in the cell order the solver keeps (or in creation order), with its cell list built.
+// A lattice in the cell order the solver keeps (or in creation order), with its cell list built
+// by kind (fluid particles first, neighbours/cell_list.hpp).
 struct Lattice {
   GaussianKernel kernel;  // h = 1.3 L0
   CellGrid grid;
   ParticleState<Space> state;
   CellList<Exec> cells;
+  int n_fluid = 0;
+  ContactLists<Exec> contacts;  // for the grid's cut-off
 };
 
 struct LatticeOptions {

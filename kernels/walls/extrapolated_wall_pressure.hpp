@@ -12,9 +12,8 @@
 // pressure is floored at the background, as the fluid's EOS pressure is.
 // Gathered per solid particle over its fluid neighbours; fluid particles are left untouched.
 #include "eos/tait.hpp"
-#include "forces/partner_data.hpp"
 #include "motion/prescribed_motion.hpp"
-#include "neighbours/pair_loop.hpp"
+#include "neighbours/pair_traversal.hpp"
 
 namespace capsph {
 
@@ -25,69 +24,62 @@ KOKKOS_INLINE_FUNCTION Real tait_density(const MaterialParams& m, const Real p) 
   return math::pow(base, 1 / m.gamma) / m.inv_rho0;
 }
 
+// A pair term of neighbours/pair_traversal.hpp, gathered by solid particles over the fluid: the
+// sums of W, p_f W and rho_f r_wf W, turned into p_w and rho_w when gathered.
 template <class Kernel, class MemorySpace>
 struct ExtrapolatedWallPressure {
+  using S = Real;
+  static constexpr int width = 4;
+  static constexpr bool zero_beyond_cutoff = true;  // the kernel is
   using RealView = Kokkos::View<Real*, MemorySpace>;
-  using ConstRealView = Kokkos::View<const Real*, MemorySpace>;
 
   Kernel kernel;
-  CellListView<MemorySpace> cells;
-  PartnerData<MemorySpace> partners;  // the fluid flag (1 fluid, 0 solid)
   MaterialTable<MemorySpace> materials;
   MotionTable<MemorySpace> motions;  // indexed by group; groups past its end are fixed
   Kokkos::View<const int*, MemorySpace> material, group;
-  ConstRealView x, y;
-  RealView rho, p;  // read for fluid particles, written for solids
+  RealView x, y, rho, p;  // read for fluid particles, written for solids
   Real gravity_x, gravity_y, time;
   bool clamp_negative;
 
-  struct Sum : LaneWalk<Sum> {
-    const ExtrapolatedWallPressure& f;
-    Real xi, yi;
-    Real cutoff2;
-    Real lane_w[simd_lanes] = {}, lane_pw[simd_lanes] = {};
-    Real lane_rx[simd_lanes] = {}, lane_ry[simd_lanes] = {};  // sum rho_f r_wf W
+  KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
 
-    KOKKOS_FORCEINLINE_FUNCTION void term(const int j, const int lane, const bool valid) {
-      const Separation<Real> d = separation<Real>(*this, xi, yi, f.x, f.y, j);
-      const Real fluid = f.partners.fluid(j);
-      const Real w = one_if<Real>(valid & (d.r2 < cutoff2)) * fluid * f.kernel.value_sq(d.r2);
-      const Real rho_w = f.rho(j) * w;
-      lane_w[lane] += w;
-      lane_pw[lane] += f.p(j) * w;
-      lane_rx[lane] += d.rx * rho_w;
-      lane_ry[lane] += d.ry * rho_w;
-    }
+  struct Own {
+    Real xi, yi;
   };
+  KOKKOS_INLINE_FUNCTION Own own(const int i) const { return {x(i), y(i)}; }
+
+  KOKKOS_FORCEINLINE_FUNCTION void pair(const Own&, const PairIndex j, const Separation<S>& d,
+                                        S (&to_i)[4], S (&to_j)[4]) const {
+    const S w = kernel.value_sq(d.r2), rho_w = rho(j) * w;
+    to_i[0] = w;
+    to_i[1] = p(j) * w;
+    to_i[2] = d.rx * rho_w;  // r_wf = x_w - x_f: i is the wall particle
+    to_i[3] = d.ry * rho_w;
+    to_j[0] = to_j[1] = to_j[2] = to_j[3] = 0;  // the fluid's own pressure stays
+  }
 
   // The solid's acceleration a_w: its motion group's prescribed velocity profile, differentiated.
-  KOKKOS_INLINE_FUNCTION void acceleration(const int i, Real& ax, Real& ay) const {
-    ax = ay = 0;
+  KOKKOS_INLINE_FUNCTION void acceleration(const int i, Real& awx, Real& awy) const {
+    awx = awy = 0;
     const int g = group(i);
     if (g < 0 || g >= static_cast<int>(motions.extent(0))) return;
     const PrescribedMotion& m = motions(g);
     const Real rate = m.profile_rate(time);
-    ax = m.vx * rate;
-    ay = m.vy * rate;
+    awx = m.vx * rate;
+    awy = m.vy * rate;
   }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
-    if (partners.fluid(i) != 0) return;
-    const Real support = kernel.support();
-    Sum sum{{static_cast<int>(x.extent(0))}, *this, x(i), y(i), support * support};
-    for_each_candidate_range(cells, x(i), y(i), support, sum);
-    const Real w = sum_lanes(sum.lane_w);
+  KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[4]) const {
     const MaterialParams& m = materials(material(i));
-    if (!(w > 0)) {
+    if (!(sum[0] > 0)) {
       p(i) = m.background;
       rho(i) = 1 / m.inv_rho0;
       return;
     }
     Real awx, awy;
     acceleration(i, awx, awy);
-    const Real hydrostatic =
-        (gravity_x - awx) * sum_lanes(sum.lane_rx) + (gravity_y - awy) * sum_lanes(sum.lane_ry);
-    Real pw = (sum_lanes(sum.lane_pw) + hydrostatic) / w;
+    const Real hydrostatic = (gravity_x - awx) * sum[2] + (gravity_y - awy) * sum[3];
+    Real pw = (sum[1] + hydrostatic) / sum[0];
     if (clamp_negative && pw < m.background) pw = m.background;
     p(i) = pw;
     rho(i) = tait_density(m, pw);

@@ -12,8 +12,7 @@
 // stand-off; one further off takes a share S_l / S_c of it, falling continuously to zero at
 // L0^S. So the force per unit wall length is 2 eta* N_c / L0 times the slip, set by eta* and L0^S
 // alone, and the per-pair form's jumps (a partner entering or leaving the cut-off) are gone.
-#include "forces/partner_data.hpp"
-#include "neighbours/pair_loop.hpp"
+#include "neighbours/pair_traversal.hpp"
 
 #include <cmath>
 
@@ -55,46 +54,40 @@ inline InterfacialContact interfacial_contact(const double cutoff_in_spacings) {
   return c;
 }
 
+// A pair term of neighbours/pair_traversal.hpp, gathered by fluid particles over the solids: the
+// weight and the weighted relative velocity, normalised per particle when gathered.
 template <class MemorySpace>
 struct SmoothInterfacialViscosity {
-  using ConstRealView = Kokkos::View<const Real*, MemorySpace>;
+  using S = Real;
+  static constexpr int width = 3;
+  static constexpr bool zero_beyond_cutoff = true;  // the weight is
+  using RealView = Kokkos::View<Real*, MemorySpace>;
 
-  CellListView<MemorySpace> cells;
-  PartnerData<MemorySpace> partners;  // the fluid flag
-  ConstRealView x, y, vx, vy, mass;
-  Kokkos::View<Real*, MemorySpace> ax, ay;
-  Real eta, cutoff;
+  RealView x, y, vx, vy, mass, ax, ay;
+  Real eta, cut;
   Real contact_count, contact_weight;  // N_c and S_c (interfacial_contact)
 
-  struct Sum : LaneWalk<Sum> {
-    using Index = LaneIndex<Real>;
-    const SmoothInterfacialViscosity& f;
+  KOKKOS_INLINE_FUNCTION Real cutoff() const { return cut; }
+
+  struct Own {
     Real xi, yi, vxi, vyi;
-    Real cutoff2, inv_cutoff;
-    Real lane_w[simd_lanes] = {}, lane_wx[simd_lanes] = {}, lane_wy[simd_lanes] = {};
-
-    KOKKOS_FORCEINLINE_FUNCTION void term(const Index j, const int lane, const bool valid) {
-      const Separation<Real> d = separation<Real>(*this, xi, yi, f.x, f.y, j);
-      const Real solid = 1 - f.partners.fluid(j);
-      const Real w = one_if<Real>(valid & (d.r2 < cutoff2)) * solid *
-                     interfacial_weight(math::sqrt(d.r2) * inv_cutoff);
-      lane_w[lane] += w;
-      lane_wx[lane] += w * (vxi - f.vx(j));
-      lane_wy[lane] += w * (vyi - f.vy(j));
-    }
   };
+  KOKKOS_INLINE_FUNCTION Own own(const int i) const { return {x(i), y(i), vx(i), vy(i)}; }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
-    if (partners.fluid(i) == 0) return;
-    Sum sum{{static_cast<int>(x.extent(0))}, *this, x(i), y(i), vx(i), vy(i), cutoff * cutoff,
-            1 / cutoff};
-    for_each_candidate_range(cells, x(i), y(i), cutoff, sum);
-    const Real weight = sum_lanes(sum.lane_w);
-    if (!(weight > 0)) return;
-    const Real norm = weight > contact_weight ? weight : contact_weight;
+  KOKKOS_FORCEINLINE_FUNCTION void pair(const Own& o, const PairIndex j, const Separation<S>& d,
+                                        S (&to_i)[3], S (&to_j)[3]) const {
+    const S w = interfacial_weight(math::sqrt(d.r2) / cut);
+    to_i[0] = w;
+    to_i[1] = w * (o.vxi - vx(j));
+    to_i[2] = w * (o.vyi - vy(j));
+    to_j[0] = to_j[1] = to_j[2] = 0;  // solids feel nothing
+  }
+  KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[3]) const {
+    if (!(sum[0] > 0)) return;
+    const Real norm = sum[0] > contact_weight ? sum[0] : contact_weight;
     const Real factor = -2 * eta * contact_count / (norm * mass(i));
-    ax(i) += factor * sum_lanes(sum.lane_wx);
-    ay(i) += factor * sum_lanes(sum.lane_wy);
+    ax(i) += factor * sum[1];
+    ay(i) += factor * sum[2];
   }
 };
 

@@ -9,6 +9,11 @@
 // reorder() permutes every particle field into cell order so that neighbours are adjacent in
 // memory; the solver calls it every few steps and the list stays valid in between (it holds
 // indices, which become the identity right after a reorder).
+//
+// build_by_kind() sorts by kind first: all fluid particles in cell order, then all solid ones in
+// cell order, each a segment with its own cell offsets (view(segment)). Pair loops then walk the
+// fluid-fluid pairs, the fluid-solid ones and the solid-fluid ones as separate traversals and
+// never the solid-solid pairs, which no term needs (solids feel no force).
 #include "neighbours/cell_grid.hpp"
 #include "state/particle_state.hpp"
 #include "state/permute.hpp"
@@ -23,13 +28,16 @@ struct CellListReport {
   int first_outside = -1;  // index (in the state's current order) of one such particle
 };
 
-// The read-only part kernels need, copyable by value into a kernel.
+// The read-only part kernels need, copyable by value into a kernel: one segment of the list.
 template <class MemorySpace>
 struct CellListView {
   CellGrid grid;
   Kokkos::View<const int*, MemorySpace> cell_begin;      // ncells + 1 offsets
   Kokkos::View<const int*, MemorySpace> cell_particles;  // particle indices in cell order
 };
+
+// The segments of a list built by kind.
+enum class Segment : int { fluid = 0, solid = 1 };
 
 template <class ExecSpace>
 class CellList {
@@ -40,12 +48,16 @@ class CellList {
   // Bins the particles. Wraps positions in periodic directions into the domain (modifies x, y).
   // Allocates only when the number of cells grows or the particle count changes.
   CellListReport build(const CellGrid& grid, ParticleState<memory_space>& state);
+  // The same in two segments, fluid particles first (see the header).
+  CellListReport build_by_kind(const CellGrid& grid, ParticleState<memory_space>& state);
 
   // Permutes all fields of the state into the cell order of the last build; the list stays
   // valid (its indices become the identity).
   void reorder(ParticleState<memory_space>& state);
 
-  CellListView<memory_space> view() const { return {grid_, cell_begin_, cell_particles_}; }
+  // The whole list (built by build()), or one segment of a list built by kind.
+  CellListView<memory_space> view() const;
+  CellListView<memory_space> view(Segment segment) const;
   const CellGrid& grid() const { return grid_; }
   IntView cell_begin() const { return cell_begin_; }
   IntView cell_particles() const { return cell_particles_; }
@@ -56,11 +68,14 @@ class CellList {
 
  private:
   void ensure_capacity(int num_cells, int num_particles);
+  CellListReport build_segments(const CellGrid& grid, ParticleState<memory_space>& state,
+                                int segments);
 
   CellGrid grid_;
+  int segments_ = 1;
   IntView keys_;            // cell of each particle
   IntView cell_count_;      // particles per cell; reused as the fill cursor
-  IntView cell_begin_;      // exclusive scan of the counts, ncells + 1 entries
+  IntView cell_begin_;      // exclusive scan of the counts, segments x ncells + 1 entries
   IntView cell_particles_;  // particle indices grouped by cell, ascending inside each cell
   StatePermuter<ExecSpace> permuter_;
 };

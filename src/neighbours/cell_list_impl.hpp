@@ -12,6 +12,8 @@ struct AssignCellKeys {
   CellGrid grid;
   RealView x, y;
   Kokkos::View<int*, MemorySpace> keys, count;
+  Kokkos::View<const int*, MemorySpace> kind;  // with two segments: solids after the fluids
+  int segments;
 
   // Reduces the number of particles beyond a bounded side of the domain.
   KOKKOS_INLINE_FUNCTION void operator()(const int i, int& outside) const {
@@ -20,7 +22,9 @@ struct AssignCellKeys {
     if (grid.periodic_y) y(i) = yi = CellGrid::wrap(yi, grid.y0, grid.length_y);
     // NaN positions fail the inside() test too and are reported here.
     if (!grid.inside(xi, yi)) ++outside;
-    const int key = (xi == xi && yi == yi) ? grid.cell_of(xi, yi) : 0;
+    const int cell = (xi == xi && yi == yi) ? grid.cell_of(xi, yi) : 0;
+    const bool solid = segments > 1 && kind(i) != static_cast<int>(ParticleKind::fluid);
+    const int key = solid ? cell + grid.num_cells() : cell;
     keys(i) = key;
     Kokkos::atomic_increment(&count(key));
   }
@@ -101,10 +105,37 @@ void CellList<ExecSpace>::ensure_capacity(int num_cells, int num_particles) {
 template <class ExecSpace>
 CellListReport CellList<ExecSpace>::build(const CellGrid& grid,
                                           ParticleState<memory_space>& state) {
+  return build_segments(grid, state, 1);
+}
+
+template <class ExecSpace>
+CellListReport CellList<ExecSpace>::build_by_kind(const CellGrid& grid,
+                                                  ParticleState<memory_space>& state) {
+  return build_segments(grid, state, 2);
+}
+
+template <class ExecSpace>
+CellListView<typename ExecSpace::memory_space> CellList<ExecSpace>::view() const {
+  return {grid_, cell_begin_, cell_particles_};
+}
+
+template <class ExecSpace>
+CellListView<typename ExecSpace::memory_space> CellList<ExecSpace>::view(Segment segment) const {
+  // A list of one segment has no solid segment: its "solid" view is an empty range at the end.
+  const int cells = grid_.num_cells(), s = segments_ > 1 ? static_cast<int>(segment) : 0;
+  return {grid_, Kokkos::subview(cell_begin_, Kokkos::make_pair(s * cells, (s + 1) * cells + 1)),
+          cell_particles_};
+}
+
+template <class ExecSpace>
+CellListReport CellList<ExecSpace>::build_segments(const CellGrid& grid,
+                                                   ParticleState<memory_space>& state,
+                                                   const int segments) {
   Kokkos::Profiling::pushRegion("capsph::CellList::build");
   grid_ = grid;
+  segments_ = segments;
   const int n = static_cast<int>(state.size());
-  const int num_cells = grid.num_cells();
+  const int num_cells = segments * grid.num_cells();
   ensure_capacity(num_cells, n);
 
   auto count = Kokkos::subview(cell_count_, Kokkos::make_pair(0, num_cells));
@@ -113,7 +144,8 @@ CellListReport CellList<ExecSpace>::build(const CellGrid& grid,
   CellListReport report;
   Kokkos::parallel_reduce(
       "capsph::cell_keys", Kokkos::RangePolicy<ExecSpace>(0, n),
-      detail::AssignCellKeys<memory_space>{grid, state.x, state.y, keys_, cell_count_},
+      detail::AssignCellKeys<memory_space>{grid, state.x, state.y, keys_, cell_count_, state.kind,
+                                           segments},
       report.outside_count);
   if (report.outside_count > 0) {  // only on the way to an error: a second pass is fine
     int first = n;

@@ -15,7 +15,7 @@
 // remaining rows is a phase of its own.
 //
 // Each phase is a handful of long work items: the right shape for CPU threads, the wrong one for
-// a GPU (force_evaluation.hpp keeps the gather loops there).
+// a GPU (solver/force_stage.hpp keeps the gather loops there).
 #include "neighbours/cell_grid.hpp"
 
 #include <Kokkos_Core.hpp>

@@ -4,8 +4,8 @@
 
 #include "forces/pair_force_shapes.hpp"
 #include "integration/leapfrog.hpp"
+#include "solver/force_stages.hpp"
 #include "walls/smooth_interfacial_viscosity.hpp"
-#include "solver/force_selection.hpp"
 
 #include <cmath>
 #include <limits>
@@ -132,6 +132,11 @@ Real ForceParameters::max_cutoff() const {
 }
 
 template <class ExecSpace>
+Simulation<ExecSpace>::~Simulation() = default;
+template <class ExecSpace>
+Simulation<ExecSpace>::Simulation(Simulation&&) noexcept = default;
+
+template <class ExecSpace>
 Simulation<ExecSpace>::Simulation(const Scene& scene,
                                   const ParticleState<Kokkos::HostSpace>& initial)
     : Simulation(scene, initial, SetUpOnly{}) {
@@ -217,13 +222,14 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   const Real support = smoothing_support_factor(params_.kernel) * params_.h;
   grid_ = make_cell_grid(scene.domain, params_.max_cutoff(), scene.periodic_x, scene.periodic_y,
                          support / columns_per_support, support / cells_per_support);
-  force_evaluation_ = select_force_evaluation<ExecSpace>(params_);
-  capillary_evaluation_ = select_capillary_evaluation<ExecSpace>(params_);
+  stages_ = make_force_stages<ExecSpace>(params_);
+  for (std::size_t i = 0; i < initial.size(); ++i)
+    n_fluid_ += initial.kind(i) == static_cast<int>(ParticleKind::fluid);
 }
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::build_neighbours() {
-  const CellListReport report = cells_.build(grid_, state_);
+  const CellListReport report = cells_.build_by_kind(grid_, state_);
   if (report.outside_count == 0) return;
   auto host = host_state();
   const int i = report.first_outside;
@@ -251,10 +257,16 @@ void Simulation<ExecSpace>::measure_max_acceleration() {
 template <class ExecSpace>
 void Simulation<ExecSpace>::evaluate_forces() {
   fill_partner_data<ExecSpace>(partners_, materials_, state_);  // after every reorder
-  const ForceContext<memory_space> ctx{cells_.view(), materials_, pair_strength_, partners_,
-                                       motions_, time_};
-  force_evaluation_(params_, ctx, state_);
-  if (capillary_evaluation_) capillary_evaluation_(params_, ctx, state_);
+  // After every reorder, like the partner data (the solver reorders at every build).
+  contacts_.build(cells_.view(Segment::fluid), state_.x, state_.y, n_fluid_,
+                    static_cast<int>(state_.size()), grid_.max_cutoff());
+  const StageContext<ExecSpace> ctx{state_,          cells_.view(Segment::fluid),
+                                    cells_.view(Segment::solid), n_fluid_,
+                                    materials_,      partners_,
+                                    pair_strength_,  motions_,
+                                    time_,           contacts_.fluid(),
+                                    contacts_.solid()};
+  for (const auto& stage : stages_) stage->run(ctx);
   measure_max_acceleration();
   if (!std::isfinite(max_acceleration_)) diagnose_nonfinite();
   if (!warned_compression_) check_compression();

@@ -5,10 +5,12 @@
 #include "forces/partner_data.hpp"
 #include "motion/prescribed_motion.hpp"
 #include "neighbours/cell_list.hpp"
+#include "neighbours/contact_lists.hpp"
 #include "scene/scene.hpp"
 #include "solver/time_step.hpp"
 #include "state/particle_state.hpp"
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,7 +37,7 @@ struct ForceParameters {
   Real solid_viscous_coupling = 1;  // 1: no-slip walls in the laminar term, 0: free slip
   Real gravity_x = 0, gravity_y = 0;
 
-  // Capillary terms (kernels/forces/capillary_forces.hpp)
+  // Capillary terms (solver/stages/capillary_stages.hpp)
   PairForceShape pair_shape = PairForceShape::none;
   Real pair_range = 0, spline_repulsion = 1.303, spline_attraction = 1, spline_ratio = 0.85;
   int num_materials = 0;
@@ -49,17 +51,6 @@ struct ForceParameters {
   Real max_cutoff() const;
 };
 
-// The views a force evaluation reads besides the particle state.
-template <class MemorySpace>
-struct ForceContext {
-  CellListView<MemorySpace> cells;
-  MaterialTable<MemorySpace> materials;
-  Kokkos::View<const Real*, MemorySpace> pair_strength;  // num_materials^2
-  PartnerData<MemorySpace> partners;  // filled for the state's current order (fill_partner_data)
-  MotionTable<MemorySpace> motions;   // by motion group
-  Real time = 0;                      // of the state being evaluated
-};
-
 // What a Simulation holds besides the particles and the scene: enough, with the state in its
 // current order, to continue a run bit for bit (solver/checkpoint.hpp stores it).
 struct RestartPoint {
@@ -69,6 +60,9 @@ struct RestartPoint {
   bool warned_fixed_dt = false;
   std::vector<std::string> warnings;
 };
+
+template <class ExecSpace>
+class ForceStage;
 
 template <class ExecSpace>
 class Simulation {
@@ -85,6 +79,8 @@ class Simulation {
   // then uses the other scene's last accelerations, as a restart would.
   Simulation(const Scene& scene, const ParticleState<Kokkos::HostSpace>& state,
              const RestartPoint& point);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
 
   // Advances one step of dt(); afterwards dt() is the step the next call takes.
   // Throws DivergenceError with a diagnosis when the state stops being valid.
@@ -131,9 +127,9 @@ class Simulation {
   Kokkos::View<PrescribedMotion*, memory_space> motions_;
   Kokkos::View<Real*, memory_space> pair_strength_;
   PartnerData<memory_space> partners_;
-  using Evaluation = void (*)(const ForceParameters&, const ForceContext<memory_space>&, State&);
-  Evaluation force_evaluation_ = nullptr;
-  Evaluation capillary_evaluation_ = nullptr;  // null when the scene has no capillary term
+  std::vector<std::unique_ptr<ForceStage<ExecSpace>>> stages_;  // solver/force_stages.hpp
+  ContactLists<ExecSpace> contacts_;  // rebuilt with the cell list
+  int n_fluid_ = 0;  // fluid particles, first in the state's (cell list's) order
 
   Real time_ = 0;
   long steps_ = 0;

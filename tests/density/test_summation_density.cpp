@@ -1,6 +1,8 @@
-// Summation density, rho_i = sum_j m_j W(r_ij, h), by the gather loop
-// (kernels/density/summation_density.hpp) and by the symmetric sweep (symmetric_density.hpp),
-// against an O(N^2) sum and, on a lattice, against the lattice sum of the kernel.
+// Summation density, rho_i = sum_j m_j W(r_ij, h), the pair term kernels/density/density_pairs.hpp
+// over the traversals of neighbours/pair_traversal.hpp on a list built by kind (every fifth
+// particle solid, all contributing): the fluid pairs by the gather and by the symmetric sweep,
+// then each fluid particle's solids, each solid's fluid and solid partners (the dynamic wall
+// model's sums), against an O(N^2) sum and, on a lattice, against the lattice sum of the kernel.
 //
 // Tolerance 1e-13 relative. The cell list adds the same terms m_j W(r_ij) as the brute force in
 // another order. For n positive terms the rounding error of either order is at most
@@ -8,7 +10,7 @@
 // boundary the separation also differs by the rounding of x_j +- L, ~1e-16 of the domain size,
 // which moves a term by |dW/dr| dr / W <= 2 r dr / h^2 ~ 1e-14 of itself (Gaussian, r < 3h).
 // 1e-13 leaves a margin of ~10 over these bounds.
-#include "density/symmetric_density.hpp"
+#include "density/density_pairs.hpp"
 #include "smoothing/smoothing_kernel.hpp"
 #include "support/backends.hpp"
 
@@ -57,19 +59,30 @@ template <class ExecSpace, class Kernel>
 std::vector<double> cell_list_density(const Kernel& w, const Particles& p, const Geometry& geo,
                                       int rows_per_support = 1, Loop loop = Loop::gather,
                                       int columns_per_support = 0) {
-  auto state = make_state<typename ExecSpace::memory_space>(p);
+  using Space = typename ExecSpace::memory_space;
+  auto state = make_state<Space>(p);
   if (columns_per_support == 0) columns_per_support = rows_per_support;
   const CellGrid grid = make_cell_grid(geo.box, w.support(), geo.periodic_x, geo.periodic_y,
                                        w.support() / columns_per_support,
                                        w.support() / rows_per_support);
   CellList<ExecSpace> list;
-  const CellListReport report = list.build(grid, state);
+  const CellListReport report = list.build_by_kind(grid, state);
   EXPECT_EQ(report.outside_count, 0);
-  list.reorder(state);  // the density kernel reads the state in cell order
+  list.reorder(state);  // the pair terms read the state in cell order: fluid first
+  int n_fluid = 0;
+  for (int k = 0; k < p.size(); ++k) n_fluid += k % 5 != 0;
+  const int n = p.size();
+  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n),
+                       SelfDensity<Space>{state.mass, state.rho, w.value(0.0)});
+  const DensityPairs<Kernel, Space> pairs{w, state.x, state.y, state.mass, state.rho};
+  const auto fluid = list.view(Segment::fluid), solid = list.view(Segment::solid);
   if (loop == Loop::symmetric)
-    compute_symmetric_density<ExecSpace>(w, list.view(), state);
+    sweep_pairs<ExecSpace>("density", pairs, fluid);
   else
-    compute_summation_density<ExecSpace>(w, list.view(), state);
+    gather_pairs<ExecSpace>("density", pairs, fluid, 0, n_fluid, true);
+  gather_pairs<ExecSpace>("density", pairs, solid, 0, n_fluid, false);
+  gather_pairs<ExecSpace>("density", pairs, fluid, n_fluid, n, false);
+  gather_pairs<ExecSpace>("density", pairs, solid, n_fluid, n, true);
   const auto host = create_host_copy(state);  // fences
   std::vector<double> rho(host.size());
   for (std::size_t k = 0; k < host.size(); ++k) rho[host.id(k)] = host.rho(k);

@@ -59,8 +59,8 @@ Result extrapolate(double floor_acceleration) {
   const CellGrid grid = make_cell_grid(Box{0, -6 * L0, nx * L0, (fluid_rows + 2) * L0},
                                        kernel.support(), true, false);
   CellList<ExecSpace> cells;
-  cells.build(grid, state);
-  cells.reorder(state);
+  cells.build_by_kind(grid, state);
+  cells.reorder(state);  // fluid first, then the floor
 
   auto materials = Kokkos::View<MaterialParams*, Space>("materials", 1);
   auto mh = Kokkos::create_mirror_view(materials);
@@ -71,14 +71,12 @@ Result extrapolate(double floor_acceleration) {
   auto moh = Kokkos::create_mirror_view(motions);
   moh(0) = PrescribedMotion{0, floor_acceleration, 0, 1e300, 1};
   Kokkos::deep_copy(motions, moh);
-  const auto partners = make_partner_data<ExecSpace>(materials, state);
-
-  Kokkos::parallel_for(
-      Kokkos::RangePolicy<ExecSpace>(0, state.size()),
-      ExtrapolatedWallPressure<GaussianKernel, Space>{kernel, cells.view(), partners, materials,
-                                                      motions, state.material, state.group,
-                                                      state.x, state.y, state.rho, state.p, 0,
-                                                      -g, 0.5, false});
+  const int n = static_cast<int>(state.size()), n_fluid = nx * fluid_rows;
+  gather_pairs<ExecSpace>("wall_pressure",
+                          ExtrapolatedWallPressure<GaussianKernel, Space>{
+                              kernel, materials, motions, state.material, state.group, state.x,
+                              state.y, state.rho, state.p, 0, -g, 0.5, false},
+                          cells.view(Segment::fluid), n_fluid, n, false);
   const auto out = create_host_copy(state);
   Result r;
   for (std::size_t i = 0; i < out.size(); ++i) {

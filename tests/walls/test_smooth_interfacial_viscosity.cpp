@@ -52,15 +52,14 @@ double drag(double phase, double height, double cutoff_in_spacings) {
   const CellGrid grid =
       make_cell_grid(Box{0, -6 * L0, columns * L0, 6 * L0}, cutoff, true, false);
   CellList<ExecSpace> cells;
-  cells.build(grid, s);
-  cells.reorder(s);
-  auto materials = Kokkos::View<MaterialParams*, Space>("materials", 1);
-  const auto partners = make_partner_data<ExecSpace>(materials, s);
+  cells.build_by_kind(grid, s);
+  cells.reorder(s);  // the liquid particle first
   const InterfacialContact contact = interfacial_contact(cutoff_in_spacings);
-  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, s.size()),
-                       SmoothInterfacialViscosity<Space>{cells.view(), partners, s.x, s.y, s.vx,
-                                                         s.vy, s.mass, s.ax, s.ay, eta, cutoff,
-                                                         contact.count, contact.weight});
+  gather_pairs<ExecSpace>("interfacial",
+                          SmoothInterfacialViscosity<Space>{s.x, s.y, s.vx, s.vy, s.mass, s.ax,
+                                                            s.ay, eta, cutoff, contact.count,
+                                                            contact.weight},
+                          cells.view(Segment::solid), 0, 1, false);
   const auto out = create_host_copy(s);
   for (std::size_t i = 0; i < out.size(); ++i)
     if (out.kind(i) == static_cast<int>(ParticleKind::fluid)) return out.ax(i);
