@@ -53,9 +53,12 @@ void run_fluid_forces(benchmark::State& st, const ForceParameters& prm, const Vi
   const auto ctx = stage_context(lat, materials, partners, make_pair_strength());
   for (const auto& stage : make_force_stages<Exec>(prm)) stage->run(ctx);  // rho and p
   auto& s = lat.state;
+  Kokkos::View<Real*, Space> p_term("capsph::bench::p_over_rho2", s.size());
   const MomentumPairs<GaussianKernel, Viscosity, Space, S> pairs{
-      lat.kernel, viscosity, partners, s.x, s.y, s.vx, s.vy, s.rho, s.p, s.mass, s.ax, s.ay};
+      lat.kernel, viscosity, partners, s.x, s.y, s.vx, s.vy, s.rho, p_term, s.mass, s.ax, s.ay};
   run_timed(st, [&] {
+    Kokkos::parallel_for("capsph::pressure_term", Kokkos::RangePolicy<Exec>(0, s.size()),
+                         PressureTerm<Space>{s.p, s.rho, p_term});
     Kokkos::parallel_for("capsph::body_force", Kokkos::RangePolicy<Exec>(0, s.size()),
                          BodyForce<Space>{s.ax, s.ay, s.kind, prm.gravity_x, prm.gravity_y});
     if constexpr (symmetric)

@@ -11,6 +11,19 @@ if(CAPSPH_NATIVE_ARCH)
   if(CAPSPH_HAVE_MARCH_NATIVE)
     set(CAPSPH_ARCH_FLAGS "-march=native")
     add_compile_options(-march=native)
+    # The pair loops' blocks are 8 doubles, one AVX-512 register. GCC's tuning for Intel cores
+    # with AVX-512 (Ice Lake and later) prefers 256-bit vectors, so a block took two halves;
+    # asking for 512 makes it one (1 thread: the quick tube 8 %, the dam break 13 % faster on
+    # such a machine, docs/performance.md). Without AVX-512 the option is not given.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -dM -E -x c++ /dev/null
+                    OUTPUT_VARIABLE capsph_native_macros ERROR_QUIET)
+    if(capsph_native_macros MATCHES "__AVX512F__")
+      check_cxx_compiler_flag(-mprefer-vector-width=512 CAPSPH_HAVE_PREFER_512)
+      if(CAPSPH_HAVE_PREFER_512)
+        add_compile_options(-mprefer-vector-width=512)
+        string(APPEND CAPSPH_ARCH_FLAGS " -mprefer-vector-width=512")
+      endif()
+    endif()
   endif()
 endif()
 # errno is never read after a math call; without this flag GCC guards every sqrt with a branch

@@ -22,8 +22,8 @@ struct CohesionPairs {
   Shape shape;
   Kokkos::View<const Real*, MemorySpace> strength;  // num_materials^2
   int num_materials;
-  PartnerData<MemorySpace> partners;  // the material id as a Real (partner_data.hpp)
-  RealView x, y, mass, ax, ay;
+  PartnerData<MemorySpace> partners;  // the material id and 1/m as Reals (partner_data.hpp)
+  RealView x, y, ax, ay;
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return shape.range(); }
 
@@ -33,7 +33,7 @@ struct CohesionPairs {
     Index row;  // mat_i * num_materials: i's row of the strength table
   };
   KOKKOS_INLINE_FUNCTION Own own(const int i) const {
-    return {x(i), y(i), S(1 / mass(i)),
+    return {x(i), y(i), S(partners.inverse_mass(i)),
             static_cast<Index>(partners.material(i)) * static_cast<Index>(num_materials)};
   }
 
@@ -43,7 +43,7 @@ struct CohesionPairs {
     // F / r, with r = 0 (two particles on one spot: no direction, and rx = ry = 0) kept finite.
     const S f_r = S(strength(o.row + static_cast<Index>(partners.material(j)))) *
                   shape.value(r) / (r + one_if<S>(r == 0));
-    const S fi = f_r * o.inv_m_i, fj = f_r / S(mass(j));
+    const S fi = f_r * o.inv_m_i, fj = f_r * S(partners.inverse_mass(j));
     to_i[0] = fi * d.rx;
     to_i[1] = fi * d.ry;
     to_j[0] = -fj * d.rx;

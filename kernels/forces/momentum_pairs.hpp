@@ -30,7 +30,7 @@ struct MomentumPairs {
   Viscosity viscosity;
   PartnerData<MemorySpace> partners;  // sound speed, viscosity
   RealView x, y;
-  ConstRealView vx, vy, rho, p, mass;
+  ConstRealView vx, vy, rho, p_over_rho2, mass;  // p_over_rho2: PressureTerm, P / rho^2
   RealView ax, ay;
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
@@ -40,11 +40,14 @@ struct MomentumPairs {
     S rho_i, p_term_i, c_i, mu_i, m_i;  // p_term_i = P_i / rho_i^2
   };
   KOKKOS_INLINE_FUNCTION Own own(const int i) const {
-    const Real rho_i = rho(i);
-    return {x(i),      y(i),
-            vx(i),     vy(i),
-            S(rho_i),  S(p(i) / (rho_i * rho_i)),
-            S(partners.sound_speed(i)), S(partners.viscosity(i)),
+    return {x(i),
+            y(i),
+            vx(i),
+            vy(i),
+            S(rho(i)),
+            S(p_over_rho2(i)),
+            S(partners.sound_speed(i)),
+            S(partners.viscosity(i)),
             S(mass(i))};
   }
 
@@ -67,7 +70,7 @@ struct MomentumPairs {
                          S(partners.viscosity(j))};
     const S mj = S(mass(j));
     // grad_j W_ji = -grad_i W_ij: i takes -m_j of P_ij grad_i W_ij and j takes +m_i of it.
-    const S pij = o.p_term_i + S(p(j)) / (s.rho_j * s.rho_j) + viscosity.artificial(s);
+    const S pij = o.p_term_i + S(p_over_rho2(j)) + viscosity.artificial(s);
     const S px = pij * s.gx, py = pij * s.gy;
     to_i[0] = -mj * px;
     to_i[1] = -mj * py;
@@ -90,6 +93,16 @@ struct MomentumPairs {
   KOKKOS_INLINE_FUNCTION void swept(const int i, const Real (&sum)[2]) const {
     ax(i) += sum[0];
     ay(i) += sum[1];
+  }
+};
+
+// P / rho^2 of every particle, once per evaluation: each pair then reads it instead of dividing.
+template <class MemorySpace>
+struct PressureTerm {
+  Kokkos::View<const Real*, MemorySpace> p, rho;
+  Kokkos::View<Real*, MemorySpace> p_over_rho2;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    p_over_rho2(i) = p(i) / (rho(i) * rho(i));
   }
 };
 

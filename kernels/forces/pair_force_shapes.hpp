@@ -26,9 +26,11 @@ struct CosinePairForce {
 // psi(q) = 1 - 6q^2 + 6q^3 (q < 1/2), 2 (1 - q)^3 (1/2 <= q < 1).
 struct SplinePairForce {
   Real h2 = 1, h1 = 1, a = 2, b = 1;
+  Real inv_h1 = 1, inv_h2 = 1;  // multiplied, not divided: a division is four multiplies' time
   SplinePairForce() = default;
   SplinePairForce(Real range, Real ratio, Real repulsion, Real attraction)
-      : h2(range), h1(ratio * range), a(repulsion), b(attraction) {}
+      : h2(range), h1(ratio * range), a(repulsion), b(attraction), inv_h1(1 / (ratio * range)),
+        inv_h2(1 / range) {}
   // Both pieces computed and masked, not branched: the capillary pair loop vectorises.
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION static S psi(const S q) {
@@ -41,7 +43,7 @@ struct SplinePairForce {
   // S: the pair loop's arithmetic (double, or float in mixed precision).
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION S value(const S r) const {
-    return S(a) * psi(r / S(h1)) - S(b) * psi(r / S(h2));
+    return S(a) * psi(r * S(inv_h1)) - S(b) * psi(r * S(inv_h2));
   }
 };
 

@@ -1,10 +1,9 @@
 #pragma once
 // What the pair loops read of a particle besides its state: its material's sound speed and
-// dynamic viscosity (fluid forces), whether it is fluid (1) or solid (0) (fluid forces,
-// fluid-only density sums, the capillary loop) and its material id as a Real (exact; the
-// capillary loop's strength table). One Real each per particle, in the state's current (cell)
-// order, filled from material, kind and the material table at the start of every force
-// evaluation, after the reorder.
+// dynamic viscosity (the momentum sums), whether it is fluid (1) or solid (0), its material id as
+// a Real (exact; the pair force's strength table) and 1/m (the pair force: a multiply where a
+// division would take four times as long). One Real each per particle, in the state's current
+// (cell) order, filled from material, kind, mass and the material table after every reorder.
 //
 // Why copies rather than materials(material(j)) and kind(j) in the loop: GCC sizes a vectorised
 // loop by its narrowest element type. One 32-bit load in the 8-candidate block loop asks for
@@ -23,16 +22,17 @@ namespace capsph {
 
 template <class MemorySpace>
 struct PartnerData {
-  Kokkos::View<Real*, MemorySpace> sound_speed, viscosity, fluid, material;
+  Kokkos::View<Real*, MemorySpace> sound_speed, viscosity, fluid, material, inverse_mass;
 
-  static constexpr std::size_t bytes_per_particle() { return 4 * sizeof(Real); }
+  static constexpr std::size_t bytes_per_particle() { return 5 * sizeof(Real); }
 };
 
 template <class MemorySpace>
 PartnerData<MemorySpace> allocate_partner_data(const std::size_t n) {
   using View = Kokkos::View<Real*, MemorySpace>;
   return {View("capsph::partner_sound_speed", n), View("capsph::partner_viscosity", n),
-          View("capsph::partner_fluid", n), View("capsph::partner_material", n)};
+          View("capsph::partner_fluid", n), View("capsph::partner_material", n),
+          View("capsph::partner_inverse_mass", n)};
 }
 
 template <class MemorySpace>
@@ -40,12 +40,14 @@ struct FillPartnerData {
   PartnerData<MemorySpace> out;
   MaterialTable<MemorySpace> materials;
   Kokkos::View<const int*, MemorySpace> material, kind;
+  Kokkos::View<const Real*, MemorySpace> mass;
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     const MaterialParams& m = materials(material(i));
     out.sound_speed(i) = m.sound_speed;
     out.viscosity(i) = m.viscosity;
     out.fluid(i) = kind(i) == static_cast<int>(ParticleKind::fluid) ? Real(1) : Real(0);
     out.material(i) = Real(material(i));
+    out.inverse_mass(i) = 1 / mass(i);
   }
 };
 
@@ -56,7 +58,7 @@ void fill_partner_data(const PartnerData<typename ExecSpace::memory_space>& out,
                        const State& s) {
   using Space = typename ExecSpace::memory_space;
   Kokkos::parallel_for("capsph::partner_data", Kokkos::RangePolicy<ExecSpace>(0, s.size()),
-                       FillPartnerData<Space>{out, materials, s.material, s.kind});
+                       FillPartnerData<Space>{out, materials, s.material, s.kind, s.mass});
 }
 
 // allocate_partner_data and fill_partner_data in one, for tests and benchmarks.

@@ -34,6 +34,14 @@ struct CellListView {
   CellGrid grid;
   Kokkos::View<const int*, MemorySpace> cell_begin;      // ncells + 1 offsets
   Kokkos::View<const int*, MemorySpace> cell_particles;  // particle indices in cell order
+  Kokkos::View<const Real*, MemorySpace> binned_y;       // y each particle was binned at
+  // Searches widen by this much (m): half the list's skin, more than any particle has moved
+  // since it was binned (the solver rebuilds before that), so a partner within a cut-off now
+  // lies in a cell within the cut-off plus this of the searching particle.
+  Real skin = 0;
+
+  // The grid row particle i (a list position in cell order) was binned into.
+  KOKKOS_INLINE_FUNCTION int row_of(const int i) const { return grid.cell_row(binned_y(i)); }
 };
 
 // The segments of a list built by kind.
@@ -50,6 +58,18 @@ class CellList {
   CellListReport build(const CellGrid& grid, ParticleState<memory_space>& state);
   // The same in two segments, fluid particles first (see the header).
   CellListReport build_by_kind(const CellGrid& grid, ParticleState<memory_space>& state);
+  // build_by_kind from the positions the state (in the order of that build) was binned at, as
+  // binned_positions() gave them: the list of the uninterrupted run, for a restart.
+  void rebin_by_kind(const CellGrid& grid, ParticleState<memory_space>& state,
+                     const Kokkos::View<const Real*, memory_space>& binned_x,
+                     const Kokkos::View<const Real*, memory_space>& binned_y);
+
+  // The skin of the views (m): they search cut-off + skin / 2.
+  void set_skin(Real skin) { skin_ = skin; }
+  // The largest distance a particle has moved since it was binned (m).
+  Real max_displacement(const ParticleState<memory_space>& state) const;
+  Kokkos::View<const Real*, memory_space> binned_x() const { return binned_x_; }
+  Kokkos::View<const Real*, memory_space> binned_y() const { return binned_y_; }
 
   // Permutes all fields of the state into the cell order of the last build; the list stays
   // valid (its indices become the identity).
@@ -69,10 +89,13 @@ class CellList {
  private:
   void ensure_capacity(int num_cells, int num_particles);
   CellListReport build_segments(const CellGrid& grid, ParticleState<memory_space>& state,
-                                int segments);
+                                int segments, const Kokkos::View<const Real*, memory_space>& bx,
+                                const Kokkos::View<const Real*, memory_space>& by);
 
   CellGrid grid_;
   int segments_ = 1;
+  Real skin_ = 0;
+  Kokkos::View<Real*, memory_space> binned_x_, binned_y_;  // positions at binning, list order
   IntView keys_;            // cell of each particle
   IntView cell_count_;      // particles per cell; reused as the fill cursor
   IntView cell_begin_;      // exclusive scan of the counts, segments x ncells + 1 entries

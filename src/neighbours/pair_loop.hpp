@@ -225,14 +225,15 @@ KOKKOS_INLINE_FUNCTION void visit_row(const CellListView<MemorySpace>& cells, co
 }  // namespace detail
 
 // Calls visit(begin, end, shift_x, shift_y) for every run of list positions whose cells can hold
-// particles within `cutoff` (<= grid.cutoff) of (xi, yi). The shifts are to be added to x_j and
-// y_j to get the periodic image next to (xi, yi). Runs may hold particles beyond the cut-off:
-// the kernel tests r^2 itself.
+// particles within `cutoff` of (xi, yi), the list's skin included (CellListView::skin: particles
+// have moved less than it since they were binned). The shifts are to be added to x_j and y_j to
+// get the periodic image next to (xi, yi). Runs may hold particles beyond the cut-off: the kernel
+// tests r^2 itself.
 template <class MemorySpace, class RangeVisitor>
 KOKKOS_INLINE_FUNCTION void for_each_candidate_range(const CellListView<MemorySpace>& cells,
                                                      const Real xi, const Real yi,
                                                      const Real cutoff, RangeVisitor& visit) {
-  const Real reach = cutoff * (1 + CellGrid::search_margin);
+  const Real reach = (cutoff + cells.skin) * (1 + CellGrid::search_margin);
   const detail::RowSpan rows = detail::rows_within(cells.grid, yi, reach);
   for (int r = rows.r0; r <= rows.r1; ++r) detail::visit_row(cells, r, xi, yi, reach, 0, visit);
 }
@@ -242,13 +243,17 @@ KOKKOS_INLINE_FUNCTION void for_each_candidate_range(const CellListView<MemorySp
 // exactly one particle visits the other this way (the full search is symmetric: each particle
 // of a pair within the cut-off finds the other), so pair terms can be computed once and given
 // to both particles (neighbours/row_phases.hpp says how, without atomics).
+//
+// With a skin, particle i's own row is the one it was binned into (from its position then, yb),
+// and the rows above are searched from its position now with the skin added: of every pair within
+// the cut-off the one earlier in the list still visits the other, and only it.
 template <class MemorySpace, class RangeVisitor>
 KOKKOS_INLINE_FUNCTION void for_each_forward_range(const CellListView<MemorySpace>& cells,
                                                    const int i, const Real xi, const Real yi,
                                                    const Real cutoff, RangeVisitor& visit) {
-  const Real reach = cutoff * (1 + CellGrid::search_margin);
+  const Real reach = (cutoff + cells.skin) * (1 + CellGrid::search_margin);
   const detail::RowSpan rows = detail::rows_within(cells.grid, yi, reach);
-  const int own_row = cells.grid.cell_row(yi);  // the row the list binned i into
+  const int own_row = cells.row_of(i);  // the row the list binned i into
   detail::visit_row(cells, own_row, xi, yi, reach, i + 1, visit);
   for (int r = own_row + 1; r <= rows.r1; ++r) detail::visit_row(cells, r, xi, yi, reach, 0, visit);
 }

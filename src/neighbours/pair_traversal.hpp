@@ -181,7 +181,9 @@ void gather_pairs(const char* label, const Term& term,
 template <class ExecSpace, class Term>
 void sweep_pairs(const char* label, const Term& term,
                  const CellListView<typename ExecSpace::memory_space>& cells) {
-  sweep_rows_in_phases<ExecSpace>(label, cells.grid, term.cutoff(),
+  // A particle binned in row r searches from where it is now, up to the skin's half above the
+  // row: its writes reach cut-off + the whole skin above the row.
+  sweep_rows_in_phases<ExecSpace>(label, cells.grid, term.cutoff() + 2 * cells.skin,
                                   detail::Sweep<Term, typename ExecSpace::memory_space>{term, cells});
 }
 

@@ -60,6 +60,7 @@ std::string run_record_toml(const RunInfo& info, const RunSummary& summary) {
   out += "particles = " + std::to_string(summary.particles) + "\n";
   out += "wall_time = " + toml_float(summary.wall_time) + "\n";
   out += "particle_steps_per_second = " + toml_float(summary.particle_steps_per_second) + "\n";
+  out += "neighbour_builds = " + std::to_string(summary.neighbour_builds) + "\n";
   out += "end_time = " + toml_string(summary.end_time) + "\n";
   out += "warnings = [";
   for (std::size_t i = 0; i < summary.warnings.size(); ++i)

@@ -16,6 +16,7 @@ struct RunSummary {
   long particles = 0;                // particle count
   double wall_time = 0;              // s, from start to the end of the last step
   double particle_steps_per_second = 0;
+  long neighbour_builds = 0;         // in this session (docs/solver.md, the skin)
   std::vector<std::string> warnings;  // in the order they were raised
   std::string end_time = iso8601_utc_now();
 };

@@ -147,6 +147,9 @@ struct VelocityProfileProbe {
   SourceLocation where;
 };
 
+// The neighbour list's skin over the lattice spacing when a scene gives none (docs/solver.md).
+inline constexpr Real default_skin_over_spacing = 0.25;
+
 struct Scene {
   // Provenance
   std::string file;         // path of the scene file
@@ -159,6 +162,7 @@ struct Scene {
   bool periodic_x = false, periodic_y = false;
   Real spacing = 0;             // lattice spacing L0 (m)
   Real h_over_spacing = 1.3;    // h / L0
+  Real skin_over_spacing = 0;   // neighbour-list skin / L0 (0: rebuilt every step)
   SmoothingKernelKind kernel = SmoothingKernelKind::gaussian;
   Precision precision = Precision::double_;  // arithmetic of the pair sums and the state
 

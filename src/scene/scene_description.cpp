@@ -82,6 +82,7 @@ std::string describe_scene(const Scene& s) {
     << "spacing = " << number(s.spacing) << "  # m (L0)\n"
     << "h_over_spacing = " << number(s.h_over_spacing)
     << "  # h = " << detail::format_short(s.smoothing_length()) << " m\n"
+    << "skin_over_spacing = " << number(s.skin_over_spacing) << "  # neighbour-list skin / L0\n"
     << "kernel = " << quoted(smoothing_kernel_name(s.kernel)) << "\n"
     << "precision = " << quoted(precision_name(s.precision)) << "\n";
 

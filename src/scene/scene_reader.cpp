@@ -70,15 +70,19 @@ void read_domain(const Table& top, Scene& scene) {
 
 void read_discretisation(const Table& top, Scene& scene) {
   const Table t = top.table("discretisation", "[discretisation]",
-                            {"spacing", "h_over_spacing", "kernel", "precision", "reorder_every"});
+                            {"spacing", "h_over_spacing", "kernel", "precision", "reorder_every",
+                             "skin_over_spacing"});
   scene.spacing = t.real("spacing", Range::positive(), "m");
   scene.h_over_spacing = t.real("h_over_spacing", Range::closed(0.5, 4), "", 1.3);
+  scene.skin_over_spacing =
+      t.real("skin_over_spacing", Range::closed(0, 2), "", default_skin_over_spacing);
   scene.kernel = parse_smoothing_kernel(
       t.choice("kernel", {"gaussian", "cubic_spline", "wendland_c2"}, "gaussian"));
   scene.precision = parse_precision(t.choice("precision", {"double", "mixed", "float"}, "double"));
   if (t.has("reorder_every"))
-    t.fail("reorder_every", "this key was removed: particles are now put into cell order at every "
-                            "step, which the vectorised pair loops need (docs/performance.md); "
+    t.fail("reorder_every", "this key was removed: particles are put into cell order at every "
+                            "neighbour build, which the vectorised pair loops need; the builds "
+                            "are set by discretisation.skin_over_spacing (docs/solver.md); "
                             "delete it");
 }
 
@@ -87,7 +91,8 @@ void read_discretisation(const Table& top, Scene& scene) {
 // lattice would have a seam where the period closes.
 void check_domain_against_spacing(const Table& top, const Scene& scene) {
   const Table t = top.table("domain", "[domain]", {"min", "max", "periodic_x", "periodic_y"});
-  const Real cutoff = smoothing_support_factor(scene.kernel) * scene.smoothing_length();
+  const Real cutoff = smoothing_support_factor(scene.kernel) * scene.smoothing_length() +
+                      scene.skin_over_spacing * scene.spacing;
   try {
     make_cell_grid(scene.domain, cutoff, scene.periodic_x, scene.periodic_y);
   } catch (const std::invalid_argument& e) {

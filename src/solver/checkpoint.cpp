@@ -23,7 +23,7 @@ using impl::Hdf5Handle;
 namespace {
 
 constexpr const char* format_name = "capsph-checkpoint";
-constexpr int format_version = 1;
+constexpr int format_version = 2;  // 2: the neighbour list's binned positions in /solver
 
 // Stored and native types of the values a checkpoint holds: every one is written in the type it
 // has in memory (doubles as float64, ints as int32, counters as int64), so nothing is rounded.
@@ -126,6 +126,8 @@ std::vector<char> checkpoint_image(const fs::path& path, const Checkpoint& c,
     write_scalar<double>(solver, "dt", c.solver.dt);
     write_scalar<int>(solver, "warned_fixed_dt", c.solver.warned_fixed_dt ? 1 : 0);
     write_string_list(solver, "warnings", c.solver.warnings);
+    write_vector(solver, "binned_x", c.solver.binned_x);
+    write_vector(solver, "binned_y", c.solver.binned_y);
     solver.close("closing group /solver");
   }
   {
@@ -324,6 +326,8 @@ Checkpoint read_file(const fs::path& path) {
     c.solver.dt = read_scalar<double>(solver, "dt");
     c.solver.warned_fixed_dt = read_scalar<int>(solver, "warned_fixed_dt") != 0;
     c.solver.warnings = read_string_list(solver, "warnings");
+    c.solver.binned_x = read_vector<double>(solver, "binned_x");
+    c.solver.binned_y = read_vector<double>(solver, "binned_y");
   }
   long long count = 0;
   {

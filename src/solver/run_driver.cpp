@@ -287,6 +287,7 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
       session > 0 ? summary.particles * static_cast<double>(summary.steps - first_step) / session
                   : 0;
   summary.warnings = sim ? sim->warnings() : run.solver.warnings;
+  summary.neighbour_builds = sim ? sim->neighbour_builds() : 0;
   summary.end_time = iso8601_utc_now();
   write_run_record(out, info, summary);
   return result;
@@ -314,6 +315,7 @@ void print_summary(const RunSummary& s, const std::string& output_dir, std::ostr
       << "  simulated time      " << s.final_time << " s\n"
       << "  wall time           " << s.wall_time << " s\n"
       << "  particle-steps/s    " << s.particle_steps_per_second << "\n"
+      << "  neighbour builds    " << s.neighbour_builds << "\n"
       << "  output              " << output_dir << "\n";
   if (!s.warnings.empty()) {
     out << "  warnings (" << s.warnings.size() << "):\n";

@@ -141,7 +141,6 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
                                   const ParticleState<Kokkos::HostSpace>& initial)
     : Simulation(scene, initial, SetUpOnly{}) {
   build_neighbours();
-  cells_.reorder(state_);
   evaluate_forces();
   update_time_step();
 }
@@ -158,6 +157,9 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   steps_ = point.steps;
   dt_ = point.dt;
   warned_fixed_dt_ = point.warned_fixed_dt;
+  // The list the run had: binned where it binned them, in the stored order (no reorder).
+  const bool binned = point.binned_x.size() == state.size() && point.binned_y.size() == state.size();
+  build_neighbours(binned ? &point : nullptr);
   warnings_ = point.warnings;
   for (const std::string& w : warnings_)
     if (w.find(compression_warning_prefix) != std::string::npos) warned_compression_ = true;
@@ -219,18 +221,44 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   // Cells half the SPH support high and a quarter wide: the SPH loops then scan about 4.5
   // support^2 of candidates per particle instead of 9 (cell_grid.hpp, docs/performance.md); the
   // longer-ranged capillary loops walk more.
+  // The grid holds every search: the largest cut-off plus the skin (docs/solver.md).
   const Real support = smoothing_support_factor(params_.kernel) * params_.h;
-  grid_ = make_cell_grid(scene.domain, params_.max_cutoff(), scene.periodic_x, scene.periodic_y,
-                         support / columns_per_support, support / cells_per_support);
+  skin_ = scene.skin_over_spacing * scene.spacing;
+  cells_.set_skin(skin_);
+  grid_ = make_cell_grid(scene.domain, params_.max_cutoff() + skin_, scene.periodic_x,
+                         scene.periodic_y, support / columns_per_support,
+                         support / cells_per_support);
   stages_ = make_force_stages<ExecSpace>(params_);
   for (std::size_t i = 0; i < initial.size(); ++i)
     n_fluid_ += initial.kind(i) == static_cast<int>(ParticleKind::fluid);
 }
 
 template <class ExecSpace>
-void Simulation<ExecSpace>::build_neighbours() {
-  const CellListReport report = cells_.build_by_kind(grid_, state_);
-  if (report.outside_count == 0) return;
+void Simulation<ExecSpace>::build_neighbours(const RestartPoint* binned) {
+  ++builds_;
+  if (binned) {
+    // The state is in the order that binning gave it: the list comes out in the same order.
+    const auto bx = Kokkos::create_mirror_view_and_copy(
+        memory_space(), Kokkos::View<const Real*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged>(
+                            binned->binned_x.data(), binned->binned_x.size()));
+    const auto by = Kokkos::create_mirror_view_and_copy(
+        memory_space(), Kokkos::View<const Real*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged>(
+                            binned->binned_y.data(), binned->binned_y.size()));
+    cells_.rebin_by_kind(grid_, state_, bx, by);
+  } else {
+    const CellListReport report = cells_.build_by_kind(grid_, state_);
+    if (report.outside_count > 0) report_outside(report);
+    cells_.reorder(state_);  // the pair loops read the state in cell order
+  }
+  // What depends on the order: the partner data, and where fluid meets solid, for every search
+  // until the next build (so within the largest cut-off plus the skin).
+  fill_partner_data<ExecSpace>(partners_, materials_, state_);
+  contacts_.build(cells_.view(Segment::fluid), state_.x, state_.y, n_fluid_,
+                  static_cast<int>(state_.size()), params_.max_cutoff() + skin_);
+}
+
+template <class ExecSpace>
+void Simulation<ExecSpace>::report_outside(const CellListReport& report) const {
   auto host = host_state();
   const int i = report.first_outside;
   std::ostringstream msg;
@@ -256,10 +284,6 @@ void Simulation<ExecSpace>::measure_max_acceleration() {
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::evaluate_forces() {
-  fill_partner_data<ExecSpace>(partners_, materials_, state_);  // after every reorder
-  // After every reorder, like the partner data (the solver reorders at every build).
-  contacts_.build(cells_.view(Segment::fluid), state_.x, state_.y, n_fluid_,
-                    static_cast<int>(state_.size()), grid_.max_cutoff());
   const StageContext<ExecSpace> ctx{state_,          cells_.view(Segment::fluid),
                                     cells_.view(Segment::solid), n_fluid_,
                                     materials_,      partners_,
@@ -336,12 +360,23 @@ void Simulation<ExecSpace>::step() {
   time_ += dt_;
   ++steps_;
 
-  build_neighbours();
-  cells_.reorder(state_);  // every step: the pair loops read the state in cell order
+  // The list stays valid while no particle has moved more than half the skin since it was
+  // binned (no skin: rebuilt every step).
+  if (!(skin_ > 0) || !(cells_.max_displacement(state_) <= 0.5 * skin_)) build_neighbours();
   evaluate_forces();
   Kokkos::parallel_for("capsph::kick", KickPolicy(0, state_.size()), integrator());
   update_time_step();
   Kokkos::Profiling::popRegion();
+}
+
+template <class ExecSpace>
+RestartPoint Simulation<ExecSpace>::restart_point() const {
+  RestartPoint p{time_, steps_, dt_, warned_fixed_dt_, warnings_, {}, {}};
+  const auto bx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cells_.binned_x());
+  const auto by = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cells_.binned_y());
+  p.binned_x.assign(bx.data(), bx.data() + bx.extent(0));
+  p.binned_y.assign(by.data(), by.data() + by.extent(0));
+  return p;
 }
 
 template <class ExecSpace>

@@ -59,6 +59,10 @@ struct RestartPoint {
   Real dt = 0;  // the step the next step() takes (before the driver's limit_next_step)
   bool warned_fixed_dt = false;
   std::vector<std::string> warnings;
+  // Where the particles were binned at the last neighbour build, in the state's order: the
+  // continued run rebuilds the same list and rebuilds it again when the uninterrupted run would
+  // (empty: bin anew, as at a start).
+  std::vector<Real> binned_x, binned_y;
 };
 
 template <class ExecSpace>
@@ -99,7 +103,13 @@ class Simulation {
   State& state() { return state_; }
   const Scene& scene() const { return scene_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
-  RestartPoint restart_point() const { return {time_, steps_, dt_, warned_fixed_dt_, warnings_}; }
+  RestartPoint restart_point() const;
+
+  // Neighbour builds so far (the cell list is reused while no particle has moved more than
+  // half the skin since the last, docs/solver.md).
+  long neighbour_builds() const { return builds_; }
+  // The largest interaction distance of the scene's terms (the list's reach is this + the skin).
+  Real interaction_cutoff() const { return params_.max_cutoff(); }
 
   // Host view of the state: no copy on host backends.
   ParticleState<Kokkos::HostSpace> host_state() const;
@@ -111,7 +121,10 @@ class Simulation {
   struct SetUpOnly {};
   // Parameters, materials, motions and the grid; the public constructors finish the set-up.
   Simulation(const Scene& scene, const ParticleState<Kokkos::HostSpace>& state, SetUpOnly);
-  void build_neighbours();
+  // Bins the particles (from `binned` positions when given: a restart), puts the state into
+  // cell order and rebuilds what depends on the order: partner data, contact lists.
+  void build_neighbours(const RestartPoint* binned = nullptr);
+  [[noreturn]] void report_outside(const CellListReport& report) const;
   void evaluate_forces();
   void measure_max_acceleration();  // sets max_acceleration_ (+inf if any is not finite)
   void check_compression();         // one warning when the fluid compresses beyond WCSPH's bound
@@ -130,6 +143,8 @@ class Simulation {
   std::vector<std::unique_ptr<ForceStage<ExecSpace>>> stages_;  // solver/force_stages.hpp
   ContactLists<ExecSpace> contacts_;  // rebuilt with the cell list
   int n_fluid_ = 0;  // fluid particles, first in the state's (cell list's) order
+  Real skin_ = 0;    // of the cell list (m)
+  long builds_ = 0;
 
   Real time_ = 0;
   long steps_ = 0;

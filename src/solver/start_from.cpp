@@ -43,6 +43,10 @@ StartingPoint read_starting_point(const std::filesystem::path& path, const Scene
   clock.time = from.solver.time;
   clock.steps = from.solver.steps;
   clock.dt = from.solver.dt;
+  // The positions of the other run's last neighbour build: the branch keeps its list and
+  // rebuilds when the other run would have (a list holds for any cut-off up to its reach).
+  clock.binned_x = from.solver.binned_x;
+  clock.binned_y = from.solver.binned_y;
   return {from.state, clock};
 }
 

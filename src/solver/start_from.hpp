@@ -11,8 +11,9 @@
 namespace capsph {
 
 // The other run's state in its stored order with its last accelerations, and its clock (time,
-// steps, next dt; its warnings are not carried over): Simulation's restart constructor takes
-// both, so a branch under an unchanged scene is the uninterrupted run bit for bit.
+// steps, next dt, where the particles were binned; its warnings are not carried over):
+// Simulation's restart constructor takes both, so a branch under an unchanged scene is the
+// uninterrupted run bit for bit.
 struct StartingPoint {
   ParticleState<Kokkos::HostSpace> state;
   RestartPoint clock;

@@ -128,17 +128,20 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
   Kokkos::deep_copy(s.ay, 0.0);
   const int n = static_cast<int>(s.size()), n_fluid = 18 * columns;
   const auto partners = make_partner_data<ExecSpace>(two_materials<Space>(), s);
+  Kokkos::View<Real*, Space> p_term("p_over_rho2", n);
+  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n), PressureTerm<Space>{s.p, s.rho, p_term});
   using Fluid = MomentumPairs<GaussianKernel, Viscosity, Space, S>;
   const Fluid fluid{kernel, make_viscosity<Viscosity, Space>(h), partners, s.x, s.y, s.vx, s.vy,
-                    s.rho, s.p, s.mass, s.ax, s.ay};
+                    s.rho, p_term, s.mass, s.ax, s.ay};
   if (how == Traversal::brute_force) {
     // Every pair, periodic images by the minimum image, in Real.
     const auto host = create_host_copy(s);
+    const auto host_term = Kokkos::create_mirror_view_and_copy(Host(), p_term);
     Accelerations a{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
     const auto hp = make_partner_data<Kokkos::DefaultHostExecutionSpace>(two_materials<Host>(), host);
     using HostFluid = MomentumPairs<GaussianKernel, Viscosity, Host, S>;
     const HostFluid hf{kernel, make_viscosity<Viscosity, Host>(h), hp, host.x, host.y, host.vx,
-                       host.vy, host.rho, host.p, host.mass, host.ax, host.ay};
+                       host.vy, host.rho, host_term, host.mass, host.ax, host.ay};
     auto walk = [&](const auto& term, int i, int j_begin, int j_end) {
       const auto own = term.own(i);
       const double cut2 = term.cutoff() * term.cutoff();
@@ -160,7 +163,7 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
       if constexpr (std::is_same_v<WallViscosity, MorrisWallViscosity<Space>>) {
         const MomentumPairs<GaussianKernel, MorrisWallViscosity<Host>, Host, S> hw{
             kernel, bind_to_state(MorrisWallViscosity<Host>{h, {}, {}, {}}, host), hp, host.x,
-            host.y, host.vx, host.vy, host.rho, host.p, host.mass, host.ax, host.ay};
+            host.y, host.vx, host.vy, host.rho, host_term, host.mass, host.ax, host.ay};
         walk(hw, i, n_fluid, n);
       }
     }
@@ -173,7 +176,7 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
   if constexpr (!std::is_void_v<WallViscosity>) {
     const MomentumPairs<GaussianKernel, WallViscosity, Space, S> wall{
         kernel, bind_to_state(make_viscosity<WallViscosity, Space>(h), s), partners, s.x, s.y,
-        s.vx, s.vy, s.rho, s.p, s.mass, s.ax, s.ay};
+        s.vx, s.vy, s.rho, p_term, s.mass, s.ax, s.ay};
     gather_pairs<ExecSpace>("walls", wall, list.view(Segment::solid), 0, n_fluid, false);
   }
   const auto host = create_host_copy(s);  // fences

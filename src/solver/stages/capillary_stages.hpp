@@ -18,7 +18,7 @@ class CohesionStage final : public ForceStage<ExecSpace> {
   void run(const StageContext<ExecSpace>& ctx) const override {
     auto& s = ctx.state;
     const CohesionPairs<Shape, typename ExecSpace::memory_space, S> pairs{
-        shape_, ctx.pair_strength, n_, ctx.partners, s.x, s.y, s.mass, s.ax, s.ay};
+        shape_, ctx.pair_strength, n_, ctx.partners, s.x, s.y, s.ax, s.ay};
     fluid_pairs<ExecSpace>("capsph::pair_force", pairs, ctx);
     fluid_solid_pairs<ExecSpace>("capsph::pair_force_walls", pairs, ctx);
   }

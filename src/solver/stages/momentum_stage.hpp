@@ -19,19 +19,24 @@ class MomentumStage final : public ForceStage<ExecSpace> {
   void run(const StageContext<ExecSpace>& ctx) const override {
     using Space = typename ExecSpace::memory_space;
     auto& s = ctx.state;
-    Kokkos::parallel_for("capsph::body_force", Kokkos::RangePolicy<ExecSpace>(0, ctx.size()),
-                         BodyForce<Space>{s.ax, s.ay, s.kind, gx_, gy_});
+    if (static_cast<int>(p_over_rho2_.extent(0)) != ctx.size())
+      p_over_rho2_ = Kokkos::View<Real*, Space>(
+          Kokkos::view_alloc(Kokkos::WithoutInitializing, "capsph::p_over_rho2"), ctx.size());
+    const Kokkos::RangePolicy<ExecSpace> all(0, ctx.size());
+    Kokkos::parallel_for("capsph::pressure_term", all,
+                         PressureTerm<Space>{s.p, s.rho, p_over_rho2_});
+    Kokkos::parallel_for("capsph::body_force", all, BodyForce<Space>{s.ax, s.ay, s.kind, gx_, gy_});
     fluid_pairs<ExecSpace>("capsph::fluid_forces",
                            MomentumPairs<Kernel, Viscosity, Space, S>{
                                kernel_, viscosity_, ctx.partners, s.x, s.y, s.vx, s.vy, s.rho,
-                               s.p, s.mass, s.ax, s.ay},
+                               p_over_rho2_, s.mass, s.ax, s.ay},
                            ctx);
     if (solids_)
       fluid_solid_pairs<ExecSpace>("capsph::wall_forces",
                                        MomentumPairs<Kernel, WallViscosity, Space, S>{
                                        kernel_, bind_to_state(wall_viscosity_, s), ctx.partners,
-                                       s.x, s.y, s.vx,
-                                       s.vy, s.rho, s.p, s.mass, s.ax, s.ay},
+                                       s.x, s.y, s.vx, s.vy, s.rho, p_over_rho2_, s.mass, s.ax,
+                                       s.ay},
                                    ctx);
   }
 
@@ -41,6 +46,7 @@ class MomentumStage final : public ForceStage<ExecSpace> {
   WallViscosity wall_viscosity_;
   Real gx_, gy_;
   bool solids_;
+  mutable Kokkos::View<Real*, typename ExecSpace::memory_space> p_over_rho2_;  // scratch
 };
 
 }  // namespace capsph
