@@ -6,7 +6,7 @@
 // size; the timed steps follow each other from t = 0, so the reorder's cost is spread over them as
 // in a run. dam_break_step/mixed and /float: the same in mixed and float precision
 // (discretisation.precision, core/precision.hpp). dam_break_step/morris: the configuration of
-// issue 6's target (and of LAMMPS's sph/taitwater/morris): Morris laminar viscosity with water's
+// the LAMMPS comparison (LAMMPS's sph/taitwater/morris): Morris laminar viscosity with water's
 // mu = 1e-3 Pa s and no-slip walls instead of the artificial viscosity, in double.
 #include "lattice_setup.hpp"
 #include "scene/particle_builder.hpp"
@@ -70,7 +70,7 @@ void dam_break_step_in(benchmark::State& st, const std::string& precision) {
 
 void dam_break_step(benchmark::State& st) { dam_break_step_in(st, "double"); }
 
-// The lattice sizes and the case's own, 23 018 particles (L0 = 0.01 m: issue 6's comparison).
+// The lattice sizes and the case's own, 23 018 particles (L0 = 0.01 m: the LAMMPS comparison's).
 void dam_break_sizes(benchmark::internal::Benchmark* b) {
   lattice_sizes(b);
   b->Arg(23018);

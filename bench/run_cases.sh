@@ -27,7 +27,7 @@ done
 [ -x "$capsph" ] || { echo "run_cases.sh: no capsph program at $capsph (set CAPSPH)" >&2; exit 2; }
 
 # case name, scene file, span override (the simulated time; about 1000 steps each), then any
-# further overrides: dam_break_morris is issue 6's configuration (Morris viscosity, water's mu,
+# further overrides: dam_break_morris is the LAMMPS comparison's configuration (Morris viscosity, water's mu,
 # no artificial viscosity), as in bench_step's dam_break_step/morris.
 morris="physics.artificial_viscosity.alpha=0 physics.laminar_viscosity=true"
 morris+=" material.water.viscosity=1e-3 material.wall.viscosity=1e-3"

@@ -74,7 +74,7 @@ foreach(preset quick paper)
            COMMAND $<TARGET_FILE:capsph> study ${CMAKE_SOURCE_DIR}/cases/study_${preset}.toml
                    --check)
 endforeach()
-# The extremes suite (issue 7, docs/extremes.md): substrate speeds 0.0002-200 mm/s, sigma x 10,
+# The extremes suite (docs/extremes.md): substrate speeds 0.0002-200 mm/s, sigma x 10,
 # c at 10 and 3 V_max, a fixed dt at 1x and 2x the stable limit, a single particle, a block one
 # particle thick; each runs stably with its accuracy checked or stops with the right diagnosis,
 # and no output file holds a NaN. Two lanes of one-thread runs (CAPSPH_EXTREMES_JOBS).

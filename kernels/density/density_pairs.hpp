@@ -1,5 +1,5 @@
 #pragma once
-// Summation density, rho_i = sum_j m_j W(r_ij, h) (physics.md section 1), as a pair term of the
+// Summation density, rho_i = sum_j m_j W(r_ij, h) (docs/method.md section 1), as a pair term of the
 // traversals in neighbours/pair_traversal.hpp: the pair m_j W to i and m_i W to j. It adds to
 // rho, which the density stage first sets to the self term m_i W(0) (solver/force_stages.hpp);
 // which neighbours contribute is the choice of traversals (fluid only, or solids too).

@@ -1,5 +1,5 @@
 #pragma once
-// Tait equation of state (Becker & Teschner 2007; physics.md section 1):
+// Tait equation of state (Becker & Teschner 2007; docs/method.md section 1):
 //   P = (c^2 rho0 / gamma) [(rho/rho0)^gamma - 1] + P_background.
 // With clamp_negative, P is floored at the background pressure: at a free surface the summation
 // density is deficient and the unclamped EOS would pull surface particles into clumps

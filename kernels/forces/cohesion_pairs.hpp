@@ -1,5 +1,5 @@
 #pragma once
-// The pairwise inter-particle force (physics.md section 3): F_ij = s_ab F(r) e_ij on i from j,
+// The pairwise inter-particle force (docs/method.md section 3): F_ij = s_ab F(r) e_ij on i from j,
 // F > 0 repelling, between fluid-fluid and fluid-solid pairs alike (its liquid-liquid strength
 // sets the surface tension, the liquid-solid one the contact angle; solids feel nothing). A pair
 // term of neighbours/pair_traversal.hpp: i takes F/m_i along e_ij, j takes -F/m_j. The shape is a

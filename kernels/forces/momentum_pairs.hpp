@@ -1,5 +1,5 @@
 #pragma once
-// The SPH momentum equation's pair sums (physics.md section 1), as a pair term of the traversals
+// The SPH momentum equation's pair sums (docs/method.md §1), as a pair term of the traversals
 // in neighbours/pair_traversal.hpp: the symmetric pressure gradient (Monaghan 1992) with the
 // Monaghan artificial viscosity and the Morris (1997) laminar viscosity,
 //

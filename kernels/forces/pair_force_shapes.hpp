@@ -1,5 +1,5 @@
 #pragma once
-// Shapes of the pairwise inter-particle force F(r)/s (physics.md section 3); F > 0 repels.
+// Shapes of the pairwise inter-particle force F(r)/s (docs/method.md section 3); F > 0 repels.
 // Each is a small struct with range() and value(r), chosen at compile time.
 #include "core/kokkos_compat.hpp"
 #include "core/one_if.hpp"

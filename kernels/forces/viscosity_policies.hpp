@@ -1,5 +1,5 @@
 #pragma once
-// The viscosity policies of the momentum pair sums (momentum_pairs.hpp; physics.md section 1).
+// The viscosity policies of the momentum pair sums (momentum_pairs.hpp; docs/method.md section 1).
 // Each computes without branches (selects), so the pair loops vectorise, and each has two parts:
 //   artificial(s)   the Monaghan Pi_ij added to the pressure term (symmetric in i and j)
 //   laminar(s, m_i, m_j, to_i, to_j)   adds the Morris term's shares of i and j

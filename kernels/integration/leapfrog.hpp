@@ -1,5 +1,5 @@
 #pragma once
-// Kick-drift-kick leapfrog (velocity Verlet), physics.md section 1:
+// Kick-drift-kick leapfrog (velocity Verlet), docs/method.md section 1:
 //   v(t + dt/2) = v(t) + dt/2 a(t);  x(t + dt) = x(t) + dt v(t + dt/2);
 //   [forces at x(t + dt)];           v(t + dt) = v(t + dt/2) + dt/2 a(t + dt).
 // It is time-reversible and conserves momentum to round-off when all pair forces are

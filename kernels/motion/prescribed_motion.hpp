@@ -1,5 +1,5 @@
 #pragma once
-// Prescribed velocity of a solid motion group (physics.md section 6: the moving substrate):
+// Prescribed velocity of a solid motion group (docs/method.md section 6: the moving substrate):
 // zero before `start`, a linear ramp to V over `ramp` seconds, constant V until `stop`, zero
 // after. displacement() integrates the profile exactly, so a solid creeping at 1e-13 m per
 // step does not accumulate the error a midpoint rule would make at the ramp's kinks.

@@ -1,5 +1,5 @@
 #pragma once
-// The method's interfacial viscous force (physics.md section 5; docs/walls.md): on a liquid
+// The method's interfacial viscous force (docs/method.md section 5; docs/walls.md): on a liquid
 // particle l from each solid particle s with r_ls <= L0^S, F_l = -2 eta* (v_l - v_s), with the
 // solid's prescribed velocity. A pair term of neighbours/pair_traversal.hpp, gathered by fluid
 // particles over the solids; the smooth form is smooth_interfacial_viscosity.hpp.

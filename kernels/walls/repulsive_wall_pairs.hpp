@@ -1,6 +1,6 @@
 #pragma once
 // The Monaghan & Kajtar (2009) boundary force on a fluid particle a from each solid particle k
-// (physics.md section 4; docs/walls.md): with the repulsive wall model the only force that keeps
+// (docs/method.md §4; docs/walls.md): with the repulsive wall model the only force that keeps
 // fluid out of the solids, with the others a guard against penetration at contact lines,
 //   f = (K/beta) (r / |r|^2) Phi(q) 2 m_k/(m_a + m_k),   q = |r|/h < 2,
 //   Phi(q) = (1.77/32)(1 + 5q/2 + 2q^2)(2 - q)^5.

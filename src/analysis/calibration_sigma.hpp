@@ -1,5 +1,5 @@
 #pragma once
-// Surface-tension calibration from Laplace drops (physics.md sections 3 and 8).
+// Surface-tension calibration from Laplace drops (docs/method.md sections 3 and 8).
 //
 // The continuum estimate sigma = -(n^2/3) s int r^3 F(r) dr assumes a uniform liquid with pair
 // correlation 1 at the lattice density n = 1/L0^2; the particles do not arrange like that (the

@@ -226,7 +226,7 @@ SessileAngle measure_sessile_angle(const ParticleState<Kokkos::HostSpace>& state
                                    const ContactLineWindow& window) {
   SessileAngle a;
   const Real L0 = scene.spacing, h = scene.smoothing_length();
-  // Cap formula (physics.md 7): H from the highest particle, L from the lowest row.
+  // Cap formula (docs/method.md 7): H from the highest particle, L from the lowest row.
   Real ymin = 1e300, ymax = -1e300;
   for (std::size_t i = 0; i < state.size(); ++i)
     if (state.kind(i) == static_cast<int>(ParticleKind::fluid)) {

@@ -1,5 +1,5 @@
 #pragma once
-// Static contact-angle calibration from sessile drops (physics.md sections 3, 4 and 7;
+// Static contact-angle calibration from sessile drops (docs/method.md sections 3, 4 and 7;
 // docs/sessile.md).
 //
 // Young-Dupre with equal densities and shapes, cos theta = 2 s_ls/s_ll - 1, is only a starting

@@ -1,6 +1,6 @@
 #pragma once
 // Algebraic least-squares circle fit (Kasa): minimises sum (x^2 + y^2 + D x + E y + F)^2 over
-// the points, a small linear problem solved with Eigen on the host (physics.md section 7).
+// the points, a small linear problem solved with Eigen on the host (docs/method.md section 7).
 #include "core/types.hpp"
 
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Contact angle at a triple line from the interface particles near a wall (physics.md section 7).
+// Contact angle at a triple line from the interface particles near a wall (docs/method.md §7).
 //
 // The interface is the 0.5 level of the smoothed liquid indicator (liquid_field.hpp), traced by
 // marching squares on a grid of half a spacing around the contact line. A quadratic is fitted

@@ -1,5 +1,5 @@
 #pragma once
-// Measurements of a free drop (the square droplet, Laplace drops, drop oscillation: physics.md
+// Measurements of a free drop (the square droplet, Laplace drops, drop oscillation: docs/method.md
 // sections 6 and 8) on a host copy of the particle state. docs/capillary.md explains each one
 // and the choices behind it.
 //

@@ -1,6 +1,6 @@
 #pragma once
 // Interface (free-surface) particles: fluid particles whose kernel-weighted number density of
-// fluid neighbours is below a fraction of the bulk value (physics.md section 7). The bulk value
+// fluid neighbours is below a fraction of the bulk value (docs/method.md section 7). The bulk value
 // is that of a full square lattice of the scene's spacing, so the flag does not depend on the
 // state's current compression.
 #include "neighbours/cell_list.hpp"

@@ -1,6 +1,6 @@
 #pragma once
-// `capsph study STUDY_FILE`: the dynamic-contact-angle study of the capillary tube (issue 5,
-// physics.md section 6, docs/study.md). Every run is a child `capsph run` of the study's scene
+// `capsph study STUDY_FILE`: the dynamic-contact-angle study of the capillary tube
+// (docs/method.md section 6, docs/study.md). Every run is a child `capsph run` of the study's scene
 // with --set overrides, up to `jobs` at once; runs whose directory already holds the same
 // completed run are reused. Each run is measured from its series.csv and the power law
 // |cos theta_s - cos theta_d| = A Ca^B is fitted per direction, with and without the interfacial

@@ -72,7 +72,7 @@ struct Motion {
   SourceLocation where;
 };
 
-// Pairwise inter-particle force (physics.md section 3): short-range repulsion, long-range
+// Pairwise inter-particle force (docs/method.md section 3): short-range repulsion, long-range
 // attraction, F(r) > 0 repelling, between fluid-fluid and fluid-solid pairs.
 enum class PairForceShape { none, cosine, spline };
 
@@ -102,7 +102,7 @@ struct WallTreatment {
   WallViscous viscous = WallViscous::no_slip;
 };
 
-// Monaghan-Kajtar (2009) repulsive boundary force (physics.md section 4): with the repulsive wall
+// Monaghan-Kajtar (2009) repulsive boundary force (docs/method.md §4): with the repulsive wall
 // model the only wall force; with the other models a guard against penetration on top of them.
 struct RepulsiveWall {
   bool enabled = false;
@@ -111,7 +111,7 @@ struct RepulsiveWall {
   Real spacing_ratio = 1;  // beta = fluid spacing / boundary spacing
 };
 
-// Interfacial viscous force (physics.md section 5, docs/walls.md): per_pair, the method's
+// Interfacial viscous force (docs/method.md section 5, docs/walls.md): per_pair, the method's
 // -2 eta* (v_l - v_s) per liquid-solid pair closer than `cutoff` (L0^S); smooth, the same with
 // each pair weighted by a kernel of support L0^S whose lattice sum is the pairs' mean count.
 enum class InterfacialForm { per_pair, smooth };
@@ -123,7 +123,7 @@ struct InterfacialViscosity {
   Real cutoff = 0;  // m
 };
 
-// A contact-angle probe (physics.md section 7, analysis/contact_angle.hpp): a straight wall on
+// A contact-angle probe (docs/method.md section 7, analysis/contact_angle.hpp): a straight wall on
 // which the run measures the angle of the liquid's interface at every time-series row, written
 // as the columns theta_<name>, contact_x_<name>, contact_y_<name>, fit_points_<name>.
 struct ContactAngleProbe {
@@ -172,7 +172,7 @@ struct Scene {
   Real dt_safety = 1;           // multiplies every time-step limit
   long max_steps = -1;          // stop after this many steps (-1: no limit)
   // Relaxation phase: for t < relax_time fluid velocities are damped, dv/dt = -relax_damping v,
-  // to bring a scene to rest before anything moves (the tube of physics.md section 6).
+  // to bring a scene to rest before anything moves (the tube of docs/method.md section 6).
   Real relax_time = 0;          // s
   Real relax_damping = 0;       // 1/s
 
@@ -185,7 +185,7 @@ struct Scene {
   bool laminar_viscosity = false;  // Morris (1997) term with the materials' mu
   bool density_from_fluid_only = false;  // summation over fluid neighbours only
   bool clamp_negative_pressure = true;   // free surfaces: a deficient summation density gives
-                                         // no tension (P >= background), see docs/physics.md
+                                         // no tension (P >= background), see docs/method.md
 
   // Output
   Real snapshot_interval = 0;   // s between particle snapshots (0: first and last only)

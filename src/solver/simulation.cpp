@@ -49,7 +49,7 @@ struct MaxAcceleration {
   }
 };
 
-// Continuum estimate of sigma for the capillary time-step limit (physics.md section 3):
+// Continuum estimate of sigma for the capillary time-step limit (docs/method.md section 3):
 // sigma = -(n^2/3) int r^3 F(r) dr with n = 1/L0^2 and the liquid-liquid strength, by
 // quadrature of the shape as coded. Calibration (issue: capillary physics) refines it.
 Real estimated_surface_tension(const Scene& scene) {

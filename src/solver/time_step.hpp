@@ -1,5 +1,5 @@
 #pragma once
-// Time-step limits (Morris et al. 1997 and the capillary limit; physics.md section 1):
+// Time-step limits (Morris et al. 1997 and the capillary limit; docs/method.md section 1):
 //   dt <= 0.25 h / c,   dt <= 0.125 h^2 / nu,   dt <= 0.25 sqrt(h / |f|max),
 //   dt <= 0.25 sqrt(rho h^3 / (2 pi sigma)),
 // and the interfacial drag's (docs/walls.md): the force -k (v_l - v_s) with the largest rate

@@ -1,5 +1,5 @@
 #pragma once
-// The dynamic-contact-angle law of the study (physics.md section 6):
+// The dynamic-contact-angle law of the study (docs/method.md section 6):
 //   |cos theta_s - cos theta_d| = A Ca^B,
 // fitted as the straight line log y = log A + B log x by least squares. The standard errors come
 // from the residual variance and (X^T X)^-1 (least_squares_line.hpp); the error of A is propagated to

@@ -1,5 +1,5 @@
 #pragma once
-// What one run of the study measured, from its time series (physics.md section 6, docs/study.md).
+// What one run of the study measured, from its time series (docs/method.md §6, docs/study.md).
 // Every angle is a mean over a window of the study's `window` seconds, so static, dynamic and
 // quasi-static angles average alike:
 //   theta      the dynamic angle over the last window of the moving phase (with its spread and

@@ -1,4 +1,4 @@
-// Contact-angle measurement on synthetic particle sets with known angles (physics.md section 7):
+// Contact-angle measurement on synthetic particle sets with known angles (docs/method.md §7):
 // liquid filling a slot of half-width a under a circular meniscus that meets both walls at the
 // angle theta (cos theta = a / R), and a sessile cap. Particles near the surface lie in layers
 // of spacing L0 parallel to it, as a relaxed SPH liquid's do (a square lattice cut by the
@@ -130,7 +130,7 @@ TEST(ContactAngle, FitWindowSensitivity) {
 }
 
 // An analytic sessile cap: a 2D circular cap of radius R on a horizontal wall, tan(theta/2) =
-// 2H/L (physics.md 7). Both contact lines must give theta within 1 degree.
+// 2H/L (docs/method.md 7). Both contact lines must give theta within 1 degree.
 TEST(ContactAngle, SessileCap) {
   const double L0 = 1.0, h = 1.3 * L0;
   for (double theta : {45.0, 65.0, 120.0}) {

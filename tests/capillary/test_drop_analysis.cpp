@@ -124,7 +124,7 @@ TEST(DropAnalysis, PairForceVirialMatchesContinuumEstimate) {
   EXPECT_NEAR(m.core_virial_pressure, estimate, 0.03 * std::fabs(estimate));
 }
 
-// physics.md section 3: for the cosine, sigma = 0.04757 n^2 s h_p^4 and
+// docs/method.md section 3: for the cosine, sigma = 0.04757 n^2 s h_p^4 and
 // P_vir = -6.38 sigma/h_p (both rounded to 4 and 3 digits there).
 TEST(Calibration, ContinuumEstimatesOfTheCosine) {
   PairForce pf;

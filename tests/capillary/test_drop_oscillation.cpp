@@ -1,4 +1,4 @@
-// Mode-2 oscillation of a free 2D drop (cases/drop_oscillation.toml, physics.md section 8):
+// Mode-2 oscillation of a free 2D drop (cases/drop_oscillation.toml, docs/method.md section 8):
 // T = 2 pi sqrt(rho R^3 / (6 sigma)) with the calibrated sigma = 0.073 N/m.
 //
 // Resolution: the case's, L0 = 25 um, R = 14 L0 (615 particles): the smallest drop whose

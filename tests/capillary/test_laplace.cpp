@@ -1,5 +1,5 @@
 // Laplace law, 2D: a drop of radius R in vacuum has the interior pressure sigma/R
-// (physics.md section 8). calibrate_surface_tension() runs cases/laplace_drop.toml at three
+// (docs/method.md section 8). calibrate_surface_tension() runs cases/laplace_drop.toml at three
 // radii and fits the core pressure against 1/R; the slope is the measured sigma, which must be
 // the 0.073 N/m the case's strength was calibrated for (docs/capillary.md: the strength is the
 // continuum estimate for 0.073 N/m, 3.818e-2 N/m, divided by the ratio 1.027 measured on a

@@ -1,4 +1,4 @@
-// Sessile drops (cases/sessile_drop.toml, physics.md sections 3, 4, 7; docs/sessile.md): a drop
+// Sessile drops (cases/sessile_drop.toml, docs/method.md sections 3, 4, 7; docs/sessile.md): a drop
 // laid on the wall as a 1.0 x 0.5 mm rectangle (initial angle 90) spreads or retracts to the
 // static angle its liquid-solid strength s_ls gives. The strengths are the calibrated ones of
 // docs/sessile.md for the case's extrapolated wall ("Calibration", advancing branch, measured

@@ -1,4 +1,4 @@
-// The paper's square droplet (cases/square_droplet.toml, physics.md section 6): a 1 mm square
+// The paper's square droplet (cases/square_droplet.toml, docs/method.md section 6): a 1 mm square
 // of liquid in vacuum relaxes to a circle of radius L/sqrt(pi) = 0.5642 mm.
 //
 // Resolution: L0 = 50 um (400 particles, the pair-force range scaled with it to 6 L0, strength

@@ -232,7 +232,7 @@ def cmd_single_exit(out, stdout_path):
 # ---- a layer one particle thick ---------------------------------------------------------------
 
 def mk_force_y(y, x, solid_x, solid_y, k_over_beta, h, m_a, m_k):
-    """Vertical Monaghan-Kajtar acceleration on a fluid particle at (x, y) (physics.md sect. 4)."""
+    """Vertical Monaghan-Kajtar acceleration on a fluid particle at (x, y) (docs/method.md §4)."""
     rx, ry = x - solid_x, y - solid_y
     r = np.hypot(rx, ry)
     q = r / h
@@ -369,7 +369,7 @@ def cmd_column(out, c, height, rc="0", stdout_path=None, strict="strict"):
               f"good snapshot: V_max {vmax:.2f} m/s, max compression {comp * 100:.2f} % = {ratio:.2f} x (V/c)^2, {walls}")
         return
     check(front1 - front0 > 0.25, f"the front moved only {front1 - front0:.3f} m: no collapse")
-    # Weak compressibility: |drho/rho| ~ M^2 = (V/c)^2 (Monaghan 1994; physics.md section 1), an
+    # Weak compressibility: |drho/rho| ~ M^2 = (V/c)^2 (Monaghan 1994; docs/method.md section 1), an
     # order-of-magnitude law: the measured maximum compression must lie within a factor 2 of it.
     check(0.5 <= ratio <= 2.0, f"max compression {comp:.4f} is {ratio:.2f} x (V_max/c)^2 = {mach2:.4f}")
     # The dynamic-boundary wall holds the fluid out when c is large enough: no fluid particle
@@ -388,7 +388,7 @@ def spline_psi(q):
 
 
 def spline_integral(power, pf):
-    """int_0^range r^power F(r)/s dr for the scene's spline (physics.md section 3)."""
+    """int_0^range r^power F(r)/s dr for the scene's spline (docs/method.md section 3)."""
     hp = pf["range"]
     sp = pf["spline"]
     r = (np.arange(200000) + 0.5) * hp / 200000
@@ -410,7 +410,7 @@ def cmd_sigma(out, c, radius, relax):
     sigma = abs(n * n / 3 * s * spline_integral(3, pf))           # continuum estimate (N/m)
     p_vir = abs(math.pi * n * n / 2 * s * spline_integral(2, pf))  # cohesive virial (Pa)
     # The time step the code must pick: the smallest of the acoustic and capillary limits
-    # (physics.md section 1; no viscous limit binds: 0.125 h^2/nu = 1.3e-5 s).
+    # (docs/method.md section 1; no viscous limit binds: 0.125 h^2/nu = 1.3e-5 s).
     acoustic = 0.25 * h / c
     capillary = 0.25 * math.sqrt(rho0 * h ** 3 / (2 * math.pi * sigma))
     expected_dt, binding = min((acoustic, "acoustic"), (capillary, "capillary"))

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The extremes suite (issue 7, docs/extremes.md): capsph at the edges of its operating range.
+# The extremes suite (docs/extremes.md): capsph at the edges of its operating range.
 # Every case either runs stably and its accuracy is checked against a known answer, or stops
 # with exit code 3 and the right diagnosis; no case may write a NaN or an inf into any output
 # file (series.csv, snapshots, checkpoint, run.toml). Prints one table (markdown) of what was

@@ -39,7 +39,7 @@ periodic_y = false
 spacing = 0.01
 h_over_spacing = 1.5
 kernel = "wendland_c2"
-# (reorder_every, removed in session 3, was here; the line numbers below count this line)
+# (reorder_every, a removed key, was here; the line numbers below count this line)
 
 [time]
 end = 0.75

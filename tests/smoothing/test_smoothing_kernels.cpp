@@ -1,4 +1,4 @@
-// Smoothing kernels: normalisation, first moment and gradient (physics.md section 2).
+// Smoothing kernels: normalisation, first moment and gradient (docs/method.md section 2).
 //
 // Tolerances come from the Poisson summation formula. For a radial kernel W with 2D Fourier
 // transform What(k) = 2 pi int W(r) J0(2 pi k r) r dr, a lattice of spacing L0 gives

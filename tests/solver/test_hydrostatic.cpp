@@ -1,5 +1,5 @@
 // Hydrostatic tank (cases/hydrostatic_tank.toml): after a damped settling phase the pressure
-// away from the walls and the free surface is rho0 g (H - y) (physics.md section 8).
+// away from the walls and the free surface is rho0 g (H - y) (docs/method.md section 8).
 // Tolerance: 2 % (the issue's); the weak compressibility alone shifts the pressure by
 // ~ g int (rho - rho0) dy, below 1 % here. H, the level where the pressure extrapolates to zero,
 // is defined only to within a particle spacing at a particle surface (the top layer has a

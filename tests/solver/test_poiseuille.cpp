@@ -1,4 +1,4 @@
-// Start-up Poiseuille flow between plates (Morris, Fox & Zhu 1997; physics.md section 8):
+// Start-up Poiseuille flow between plates (Morris, Fox & Zhu 1997; docs/method.md section 8):
 // plates at y = 0 and y = L, periodic in x, body force F along x, fluid at rest at t = 0:
 //   u(y,t) = F/(2 nu) y (L - y)
 //            - sum_n 4 F L^2 / (nu pi^3 (2n+1)^3) sin((2n+1) pi y / L) exp(-(2n+1)^2 pi^2 nu t / L^2)
