@@ -23,30 +23,22 @@ cosine or spline pair force of the run's resolved parameters), averaged over the
 the relaxation phase. Uses Debian's python3 with numpy, h5py and matplotlib.
 """
 import argparse
-import glob
 import os
 import sys
 import tomllib
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def read_snapshot(path):
-    with h5py.File(path, "r") as f:
-        fields = {k: f["fields"][k][()] for k in f["fields"]}
-        fields["time"] = float(f.attrs["time"])
-        fields["scene_name"] = f["run/scene_name"][()].decode()
-        fields["parameters"] = f["run/parameters"][()].decode()
-    return fields
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from capsph_snapshot import read_state as read_snapshot, snapshot_files  # noqa: E402
 
 
 def snapshots(run_dir):
-    files = sorted(glob.glob(os.path.join(run_dir, "snapshots", "snap_*.h5")))
+    files = snapshot_files(run_dir)
     if not files:
         sys.exit(f"figures_capillary: no snapshots in {run_dir}")
     return files

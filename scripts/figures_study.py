@@ -12,7 +12,6 @@ writes into STUDY_OUT/figures:
   tube_snapshot.png   the particles of the last snapshot of one run, by kind and material
 """
 import csv
-import glob
 import math
 import os
 import sys
@@ -139,23 +138,23 @@ def fit_figure(runs, fits, direction, figures):
 
 def tube_snapshot(out, runs, figures):
     """Last snapshot of the slowest advancing run (or any run that has snapshots)."""
-    import h5py
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from capsph_snapshot import read_state, snapshot_files
 
     candidates = sorted(runs, key=lambda r: (r["quasi_static"], r["direction"] != "advancing",
                                              number(r["substrate_speed"])))
     for r in candidates:
-        snaps = sorted(glob.glob(os.path.join(out, "runs", r["run"], "snapshots", "snap_*.h5")))
+        snaps = snapshot_files(os.path.join(out, "runs", r["run"]))
         if not snaps:
             continue
-        with h5py.File(snaps[-1], "r") as f:
-            x, y = f["fields/x"][:], f["fields/y"][:]
-            kind, material = f["fields/kind"][:], f["fields/material"][:]
-            time = float(f.attrs["time"])
+        s = read_state(snaps[-1])
+        x, y, kind, material, time = s["x"], s["y"], s["kind"], s["material"], s["time"]
+        names = s["legend"]
         fig, ax = plt.subplots(figsize=(4.5, 7))
         for k, m in sorted(set(zip(kind.tolist(), material.tolist()))):
             sel = (kind == k) & (material == m)
             ax.scatter(x[sel] * 1e3, y[sel] * 1e3, s=2,
-                       label=f"{'fluid' if k == 0 else 'solid'}, material {m}")
+                       label=f"{names['kind'][k]}, {names['material'][m]}")
         ax.set_aspect("equal")
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("y (mm)")

@@ -8,10 +8,9 @@ Each --zoom adds a row of panels for that window (metres); the first row is the 
 Particles are drawn as discs of the lattice spacing, so gaps, rails and overlaps show as they are.
 """
 import argparse
-import glob
 import os
+import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
@@ -19,18 +18,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from capsph_snapshot import read_state, snapshot_files  # noqa: E402
+
 
 def snapshot_path(path):
     if os.path.isdir(path):
-        snaps = sorted(glob.glob(os.path.join(path, "snapshots", "snap_*.h5")))
+        snaps = snapshot_files(path)
         if not snaps:
             raise SystemExit(f"{path}: no snapshots/snap_*.h5")
         return snaps[-1]
     return path
 
 
-def spacing_of(f):
-    text = f["run/parameters"][()].decode()
+def spacing_of(text):
     for line in text.splitlines():
         if line.startswith("spacing"):
             return float(line.split("=")[1].split("#")[0])
@@ -49,11 +50,9 @@ def main():
     args = ap.parse_args()
 
     path = snapshot_path(args.snapshot)
-    with h5py.File(path, "r") as f:
-        fields = {k: f["fields"][k][()] for k in f["fields"]}
-        time = f.attrs["time"]
-        spacing = spacing_of(f)
-        name = f["run/scene_name"][()].decode()
+    fields = read_state(path)
+    time, name = fields["time"], fields["scene_name"]
+    spacing = spacing_of(fields["parameters"])
     scale = 1e3 if args.units == "mm" else 1.0
     x, y = fields["x"] * scale, fields["y"] * scale
     fluid = fields["kind"] == 0

@@ -41,6 +41,17 @@ foreach(scene ${capsph_cases})
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_output/${case} --set time.max_steps=20)
   set_tests_properties(cli.run.${case} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 endforeach()
+# The output in ParaView itself (tests/cli/paraview_check.py), where Debian's paraview and xvfb
+# are installed (not by scripts/setup: they are large): every XDMF reader sees the vectors, the
+# fluid-only density range and the field data (about 15 s).
+find_program(CAPSPH_PVPYTHON pvpython)
+find_program(CAPSPH_XVFB_RUN xvfb-run)
+if(CAPSPH_PVPYTHON AND CAPSPH_XVFB_RUN)
+  add_test(NAME cli.paraview
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/paraview.sh $<TARGET_FILE:capsph> ${CAPSPH_PVPYTHON}
+                   ${CAPSPH_XVFB_RUN} ${CMAKE_CURRENT_BINARY_DIR}/cli_paraview)
+  set_tests_properties(cli.paraview PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1")
+endif()
 # Reliability (docs/reliability.md): SIGINT / SIGTERM at random moments, restarts equal to the
 # uninterrupted run bit for bit, refused restarts; a diverging run keeps its last good snapshot.
 add_test(NAME cli.interrupt_restart

@@ -15,6 +15,7 @@
 #include "app/study_command.hpp"
 #include "core/backend.hpp"
 #include "core/kokkos_compat.hpp"
+#include "core/physics_revision.hpp"
 #include "core/version.hpp"
 #include "output/run_info.hpp"
 #include "scene/scene_reader.hpp"
@@ -49,7 +50,8 @@ const char* exit_code_text =
 
 std::string version_text() {
   return std::string("capsph ") + capsph::version_string() + " (" + capsph::git_description() +
-         ", Kokkos " + capsph::compat::kokkos_version_string() + ")";
+         ", Kokkos " + capsph::compat::kokkos_version_string() + ")\nphysics revision " +
+         std::to_string(capsph::physics_revision) + " (src/core/physics_revision.hpp)";
 }
 
 // Kokkos for the duration of a command; finalised on every exit path, exceptions included.

@@ -1,5 +1,6 @@
 #include "output/hdf5_support.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace capsph::impl {
@@ -85,10 +86,10 @@ void Hdf5Handle::reset() {
 
 namespace {
 
-Hdf5Handle string_type(const std::string& value, const std::string& what) {
+Hdf5Handle string_type(std::size_t length, const std::string& what) {
   Hdf5Handle type(H5Tcopy(H5T_C_S1), what + ": H5Tcopy");
   // One extra byte for the terminating NUL (and so a non-empty type for an empty string).
-  check_status(H5Tset_size(type, value.size() + 1), what + ": H5Tset_size");
+  check_status(H5Tset_size(type, length + 1), what + ": H5Tset_size");
   check_status(H5Tset_strpad(type, H5T_STR_NULLTERM), what + ": H5Tset_strpad");
   check_status(H5Tset_cset(type, H5T_CSET_UTF8), what + ": H5Tset_cset");
   return type;
@@ -98,7 +99,7 @@ Hdf5Handle string_type(const std::string& value, const std::string& what) {
 
 void write_string_dataset(hid_t loc, const std::string& name, const std::string& value) {
   const std::string what = "writing string dataset '" + name + "'";
-  Hdf5Handle type = string_type(value, what);
+  Hdf5Handle type = string_type(value.size(), what);
   Hdf5Handle space(H5Screate(H5S_SCALAR), what + ": H5Screate");
   Hdf5Handle set(H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                  what + ": H5Dcreate2");
@@ -111,13 +112,27 @@ void write_string_dataset(hid_t loc, const std::string& name, const std::string&
 
 void write_string_attribute(hid_t loc, const std::string& name, const std::string& value) {
   const std::string what = "writing string attribute '" + name + "'";
-  Hdf5Handle type = string_type(value, what);
+  Hdf5Handle type = string_type(value.size(), what);
   Hdf5Handle space(H5Screate(H5S_SCALAR), what + ": H5Screate");
   Hdf5Handle attribute(H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
                        what + ": H5Acreate2");
   check_status(H5Awrite(attribute, type, value.c_str()), what + ": H5Awrite");
   attribute.close(what + ": H5Aclose");
   space.close(what + ": H5Sclose");
+  type.close(what + ": H5Tclose");
+}
+
+void write_string_array_dataset(hid_t loc, const std::string& name,
+                                const std::vector<std::string>& values) {
+  const std::string what = "writing string dataset '" + name + "'";
+  std::size_t longest = 0;
+  for (const std::string& v : values) longest = std::max(longest, v.size());
+  std::vector<char> packed(values.size() * (longest + 1), '\0');
+  for (std::size_t k = 0; k < values.size(); ++k)
+    values[k].copy(packed.data() + k * (longest + 1), values[k].size());
+  Hdf5Handle type = string_type(longest, what);
+  write_array_dataset(loc, name, {static_cast<hsize_t>(values.size())}, type, type,
+                      packed.data());
   type.close(what + ": H5Tclose");
 }
 

@@ -72,6 +72,9 @@ inline void check_status(herr_t status, const std::string& what) {
 // A scalar string as fixed-length, NUL-terminated UTF-8 (h5py reads it as bytes; .decode()).
 void write_string_dataset(hid_t loc, const std::string& name, const std::string& value);
 void write_string_attribute(hid_t loc, const std::string& name, const std::string& value);
+// A 1-D array of strings, fixed-length (the longest + 1), NUL-terminated UTF-8.
+void write_string_array_dataset(hid_t loc, const std::string& name,
+                                const std::vector<std::string>& values);
 // Scalars: `file_type` is e.g. H5T_IEEE_F64LE, H5T_STD_I64LE; `memory_type` matches *value.
 void write_scalar_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t memory_type,
                           const void* value);

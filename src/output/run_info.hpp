@@ -2,6 +2,7 @@
 // Run metadata recorded in every output file, so any file on its own says which scene, which
 // parameters, which code and which machine configuration produced it (docs/output_format.md).
 #include "core/kokkos_compat.hpp"
+#include "core/physics_revision.hpp"
 #include "core/version.hpp"
 
 #include <chrono>
@@ -24,6 +25,7 @@ struct RunInfo {
   std::string parameters;   // the resolved parameters (defaults and overrides applied), TOML
   std::string code_version = version_string();
   std::string git_description = capsph::git_description();
+  int physics_revision = capsph::physics_revision;  // core/physics_revision.hpp
   std::string kokkos_version = compat::kokkos_version_string();
   std::string build = build_description();  // compiler and flags (last bits depend on them)
   std::string backend;      // "serial" or "openmp"
@@ -42,6 +44,7 @@ void visit_run_info(const RunInfo& info, F&& f) {
   f("parameters", info.parameters);
   f("code_version", info.code_version);
   f("git_description", info.git_description);
+  f("physics_revision", info.physics_revision);
   f("kokkos_version", info.kokkos_version);
   f("build", info.build);
   f("backend", info.backend);

@@ -40,9 +40,38 @@ void append_data_item(std::string& out, const std::string& dimensions, bool inte
          xml_escape(reference) + "</DataItem>\n";
 }
 
+// One value of ParaView's field data: a grid-centred attribute with its value inline.
+void append_field_data(std::string& out, const std::string& name, const char* number_type,
+                       int precision, const std::string& value) {
+  out += "        <Attribute Name=\"" + xml_escape(name) +
+         "\" AttributeType=\"Scalar\" Center=\"Grid\">\n"
+         "          <DataItem Dimensions=\"1\" NumberType=\"" + number_type + "\" Precision=\"" +
+         std::to_string(precision) + "\" Format=\"XML\">" + value + "</DataItem>\n"
+         "        </Attribute>\n";
+}
+
+// The field data every grid of a run shares: numeric metadata, the legend, one-line texts.
+std::string shared_field_data(const RunInfo& info, const SnapshotLegend& legend) {
+  std::string out;
+  visit_run_info(info, [&out](const char* key, const auto& value) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::string>) {
+      // Long or multi-line texts (the scene, the parameters) stay in the Information elements.
+      if (value.find('\n') == std::string::npos && value.size() <= 200)
+        append_field_data(out, std::string(key) + "=" + value, "Int", 4, "0");
+    } else {
+      append_field_data(out, key, "Int", 4, std::to_string(value));
+    }
+  });
+  for (const auto& [field, names] : legend_entries(legend))
+    for (std::size_t k = 0; k < names.size(); ++k)
+      append_field_data(out, field + "=" + names[k], "Int", 4, std::to_string(k));
+  return out;
+}
+
 }  // namespace
 
-std::string xdmf_text(const std::vector<XdmfSnapshot>& snapshots, const RunInfo& info) {
+std::string xdmf_text(const std::vector<XdmfSnapshot>& snapshots, const RunInfo& info,
+                      const SnapshotLegend& legend) {
   std::string out =
       "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
       "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
@@ -59,6 +88,7 @@ std::string xdmf_text(const std::vector<XdmfSnapshot>& snapshots, const RunInfo&
            "\"/>\n";
   });
   out += "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  const std::string shared = shared_field_data(info, legend);
   for (const XdmfSnapshot& s : snapshots) {
     const std::string n = std::to_string(s.particles);
     std::string grid_name = s.file.substr(s.file.find_last_of('/') + 1);
@@ -75,11 +105,15 @@ std::string xdmf_text(const std::vector<XdmfSnapshot>& snapshots, const RunInfo&
     append_data_item(out, n + " 3", false, s.file + ":" + s.coordinates);
     out += "        </Geometry>\n";
     for (const XdmfField& f : s.fields) {
-      out += "        <Attribute Name=\"" + xml_escape(f.name) +
-             "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-      append_data_item(out, n, f.integer, s.file + ":" + f.dataset);
+      const bool vector = f.components == 3;
+      out += "        <Attribute Name=\"" + xml_escape(f.name) + "\" AttributeType=\"" +
+             (vector ? "Vector" : "Scalar") + "\" Center=\"Node\">\n";
+      append_data_item(out, vector ? n + " 3" : n, f.integer, s.file + ":" + f.dataset);
       out += "        </Attribute>\n";
     }
+    append_field_data(out, "step", "Int", 8, std::to_string(s.step));
+    append_field_data(out, "time", "Float", 8, number(s.time));
+    out += shared;
     out += "      </Grid>\n";
   }
   out += "    </Grid>\n  </Domain>\n</Xdmf>\n";

@@ -13,6 +13,7 @@
 #include "solver/start_from.hpp"
 #include "solver/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -40,78 +41,63 @@ RunInfo make_run_info(const Scene& scene, const RunOptions& options, int threads
 }
 
 // Samples at t = 0, every `interval` of simulated time, and at the end (interval 0: every step).
-// `next` only ever grows by whole intervals, so a restarted run that restores it samples at
-// the same steps as an uninterrupted one.
+// `next` is always a whole multiple k * interval (not a running sum, whose rounding would drift
+// from the requested times), so a restarted run that restores it samples at the same steps as
+// an uninterrupted one. A time counts as reaching `next` within `slack` (a millionth of the
+// coming step): a clock a hair short of an output time, from the rounding of many fixed steps,
+// then samples there instead of landing with a sliver of a step.
 struct Cadence {
   double interval;
   double next = 0;
-  bool due(double t) const { return interval <= 0 || t >= next - 1e-12 * std::fabs(next); }
-  void advance(double t) {
-    if (interval <= 0) return;
-    while (next <= t + 1e-12 * std::fabs(t)) next += interval;
+  bool due(double t, double dt) const {
+    return interval <= 0 || t >= next - std::max(1e-12 * std::fabs(next), slack(dt));
   }
+  void advance(double t, double dt) {
+    if (interval <= 0) return;
+    while (next <= t + std::max(1e-12 * std::fabs(t), slack(dt)))
+      next = interval * (std::floor(next / interval + 0.5) + 1);
+  }
+  static double slack(double dt) { return 1e-6 * dt; }
 };
 
-// The snapshot files and their XDMF index, as SnapshotWriter writes them, but able to continue
-// the numbering and the index of an interrupted run.
+// The snapshot files and their XDMF index (SnapshotWriter), continuing the numbering and the
+// index of an interrupted run, and the marks a checkpoint keeps of them.
 class SnapshotSeries {
  public:
-  SnapshotSeries(fs::path output_dir, RunInfo info, const std::vector<SnapshotMark>& earlier)
-      : output_dir_(std::move(output_dir)), info_(std::move(info)) {
-    ensure_directory(output_dir_ / "snapshots");
-    for (const SnapshotMark& m : earlier) add(earlier_record(m), m);
+  SnapshotSeries(fs::path output_dir, RunInfo info, SnapshotLegend legend,
+                 const std::vector<SnapshotMark>& earlier)
+      : writer_(std::move(output_dir), std::move(info), std::move(legend)), marks_(earlier) {
+    for (const SnapshotMark& m : earlier)
+      writer_.add_written(m.time, m.step, static_cast<std::size_t>(m.particles));
     // The index lists exactly the checkpoint's snapshots again (a run killed after its last
     // checkpoint may have listed later ones, which this run writes again, bit for bit).
-    if (!records_.empty()) write_text_atomically(xdmf_path(), xdmf_text(records_, info_));
+    if (!earlier.empty()) writer_.write_index();
   }
 
   fs::path write(const ParticleState<Kokkos::HostSpace>& state, double time, long step) {
-    const fs::path path = output_dir_ / next_file();
-    XdmfSnapshot record = write_snapshot_file(path, state, time, step, info_);
-    record.file = next_file();
-    add(std::move(record), {time, step, static_cast<long>(state.size())});
-    write_text_atomically(xdmf_path(), xdmf_text(records_, info_));
+    const fs::path path = writer_.write(state, time, step);
+    marks_.push_back({time, step, static_cast<long>(state.size())});
     return path;
   }
 
-  std::size_t count() const { return records_.size(); }
+  std::size_t count() const { return writer_.count(); }
   const std::vector<SnapshotMark>& marks() const { return marks_; }
-  fs::path last_path() const { return records_.empty() ? fs::path() : output_dir_ / records_.back().file; }
+  fs::path last_path() const {
+    return writer_.snapshots().empty() ? fs::path()
+                                       : writer_.output_dir() / writer_.snapshots().back().file;
+  }
 
  private:
-  std::string next_file() const {
-    char name[48];
-    std::snprintf(name, sizeof name, "snapshots/snap_%06zu.h5", records_.size());
-    return name;
-  }
-  fs::path xdmf_path() const { return output_dir_ / "particles.xmf"; }
-  // The index entry of a snapshot written before: write_snapshot_file's record, whose datasets
-  // follow from the field list alone.
-  XdmfSnapshot earlier_record(const SnapshotMark& m) const {
-    XdmfSnapshot r;
-    r.file = next_file();
-    r.time = m.time;
-    r.step = m.step;
-    r.particles = static_cast<std::size_t>(m.particles);
-    r.coordinates = "/coordinates";
-    r.vertices = "/vertices";
-    ParticleState<Kokkos::HostSpace> fields;
-    fields.for_each_field([&r](const char* name, const auto& view) {
-      using T = typename std::decay_t<decltype(view)>::non_const_value_type;
-      r.fields.push_back({name, "/fields/" + std::string(name), std::is_integral_v<T>});
-    });
-    return r;
-  }
-  void add(XdmfSnapshot record, const SnapshotMark& mark) {
-    records_.push_back(std::move(record));
-    marks_.push_back(mark);
-  }
-
-  fs::path output_dir_;
-  RunInfo info_;
-  std::vector<XdmfSnapshot> records_;
+  SnapshotWriter writer_;
   std::vector<SnapshotMark> marks_;
 };
+
+SnapshotLegend snapshot_legend(const Scene& scene) {
+  SnapshotLegend legend;
+  for (const Material& m : scene.materials) legend.material.push_back(m.name);
+  legend.group = scene.groups;
+  return legend;
+}
 
 std::string signal_name(int signal_number) {
   if (signal_number == SIGINT) return "SIGINT";
@@ -155,7 +141,7 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
   const long first_step = run.solver.steps;
   const double earlier_wall_time = done.wall_time;  // s, the sessions before this one
 
-  SnapshotSeries snapshots(out, info, done.snapshots);
+  SnapshotSeries snapshots(out, info, snapshot_legend(scene), done.snapshots);
   TimeSeriesWriter series(out, info, done.series_columns);
   const std::size_t columns = done.series_columns.size();
   for (std::size_t k = 0; k < done.series_rows.size(); k += columns)
@@ -179,9 +165,9 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
   Cadence checkpoint{options.checkpoint_interval, done.next_checkpoint};
   // Writes the rows and snapshots that are due; `final` forces both for the current step.
   auto sample = [&](bool final) {
-    const bool want_row = (row.due(sim->time()) || final) && done.last_row_step != sim->steps();
+    const bool want_row = (row.due(sim->time(), sim->dt()) || final) && done.last_row_step != sim->steps();
     const bool want_snap =
-        (snap.due(sim->time()) || final) && done.last_snapshot_step != sim->steps();
+        (snap.due(sim->time(), sim->dt()) || final) && done.last_snapshot_step != sim->steps();
     if (!want_row && !want_snap) return;
     const auto host = sim->host_state();
     if (want_row) {
@@ -193,13 +179,13 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
       angles.append(host, values);
       series.add_row(values);
       done.series_rows.insert(done.series_rows.end(), values.begin(), values.end());
-      row.advance(sim->time());
+      row.advance(sim->time(), sim->dt());
       done.last_row_step = sim->steps();
       series.flush_if_due(1000, 10.0);
     }
     if (want_snap) {
       snapshots.write(host, sim->time(), sim->steps());
-      snap.advance(sim->time());
+      snap.advance(sim->time(), sim->dt());
       done.last_snapshot_step = sim->steps();
     }
   };
@@ -232,11 +218,14 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
       // A stop request is honoured here, at the end of the previous step.
       if (options.stop_signal) result.signal = options.stop_signal();
       if (result.signal != 0) break;
-      sim->limit_next_step(scene.end_time - sim->time());
+      // The step before the end or the next snapshot time is shortened to land on it, so the
+      // snapshots are at the requested times (docs/output_format.md); rows and checkpoints keep
+      // the first step at or past their times.
+      sim->limit_next_step(std::min(scene.end_time, snap.next) - sim->time());
       sim->step();
       sample(false);
-      if (options.checkpoint_interval > 0 && checkpoint.due(sim->time())) {
-        checkpoint.advance(sim->time());
+      if (options.checkpoint_interval > 0 && checkpoint.due(sim->time(), sim->dt())) {
+        checkpoint.advance(sim->time(), sim->dt());
         write_run_checkpoint();
       }
       if (options.progress) progress.update(sim->time(), sim->steps());

@@ -23,7 +23,6 @@ Several checks can run in one process, separated by '+': `finite DIR + layer DIR
   refused STDERR DIR PHRASE...      a scene refused before the run: every PHRASE in the error,
                                     the file and key named, no output directory DIR
 """
-import glob
 import math
 import os
 import re
@@ -32,6 +31,9 @@ import tomllib
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import capsph_snapshot  # noqa: E402
 
 EPS = np.finfo(float).eps
 
@@ -58,11 +60,11 @@ def read_series(out):
 def read_snapshots(out):
     """[(time, step, fields sorted by id)], in the order written."""
     snaps = []
-    for path in sorted(glob.glob(os.path.join(out, "snapshots", "snap_*.h5"))):
-        with h5py.File(path, "r") as f:
-            order = np.argsort(f["fields/id"][:])
-            fields = {k: f["fields/" + k][:][order] for k in f["fields"]}
-            snaps.append((float(f.attrs["time"]), int(f.attrs["step"]), fields))
+    for path in capsph_snapshot.snapshot_files(out):
+        s = capsph_snapshot.read_state(path)
+        order = np.argsort(s["id"])
+        fields = {k: v[order] for k, v in s.items() if isinstance(v, np.ndarray)}
+        snaps.append((s["time"], s["step"], fields))
     check(snaps, f"{out}: no snapshot")
     return snaps
 
@@ -98,6 +100,22 @@ def scene_parameters(out):
 
 # ---- finite -------------------------------------------------------------------------------
 
+def split_nan_mask(f, item_name):
+    """Where a snapshot's fluid-only (rho) or solid-only (solid_rho) array is NaN by design."""
+    fmt = f.attrs.get("format")
+    fmt = fmt.decode() if isinstance(fmt, bytes) else fmt
+    if fmt != "capsph-snapshot" or not item_name.startswith("fields/"):
+        return None
+    name = item_name[len("fields/"):]
+    prefix = capsph_snapshot.SOLID_PREFIX
+    solid = f["fields/kind"][()] != 0
+    if name.startswith(prefix) and "fields/" + name[len(prefix):] in f:
+        return ~solid
+    if "fields/" + prefix + name in f:
+        return solid
+    return None
+
+
 def cmd_finite(out):
     files = 0
     values = 0
@@ -122,6 +140,14 @@ def cmd_finite(out):
                             check(np.isfinite(a).all(), f"{path}: attribute {item_name}@{key} not finite")
                     if isinstance(obj, h5py.Dataset) and obj.dtype.kind in "fc":
                         data = obj[()]
+                        # A snapshot's split arrays (rho / solid_rho, p / solid_p) are NaN on the
+                        # other kind by design (docs/output_format.md): exactly there, and
+                        # finite everywhere else.
+                        nan_by_design = split_nan_mask(obj.file, item_name)
+                        if nan_by_design is not None:
+                            check(np.array_equal(np.isnan(data), nan_by_design),
+                                  f"{path}: dataset {item_name} is NaN elsewhere than on the other kind")
+                            data = data[~nan_by_design]
                         check(np.isfinite(data).all(),
                               f"{path}: dataset {item_name} has {np.size(data) - np.isfinite(data).sum()} "
                               "non-finite values")

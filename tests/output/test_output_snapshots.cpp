@@ -11,6 +11,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
 #include <cstdlib>
@@ -18,6 +19,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -123,49 +126,89 @@ void expect_run_group(hid_t file, const RunInfo& info) {
   });
 }
 
-TEST(SnapshotFile, EveryFieldRoundTripsBitwise) {
+template <class T>
+std::vector<T> read_dataset(hid_t file, const std::string& path, hid_t memory_type,
+                            std::vector<hsize_t> expected_dims) {
+  H5 set(H5Dopen2(file, path.c_str(), H5P_DEFAULT));
+  EXPECT_EQ(dims_of(set), expected_dims) << path;
+  std::size_t count = 1;
+  for (hsize_t d : expected_dims) count *= d;
+  std::vector<T> values(count);
+  EXPECT_GE(H5Dread(set, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), 0) << path;
+  return values;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Every dataset of the layout holds the state's values bit for bit: scalars as they are, the
+// components of each vector in columns 0 and 1 with z = 0, split fields on their own kind and
+// NaN on the other.
+TEST(SnapshotFile, EveryDatasetHoldsTheStateBitwise) {
   TempDir dir;
-  const HostState state = sample_state(11, 3);
+  HostState state = sample_state(11, 3);
+  for (std::size_t i = 0; i < 11; ++i) state.kind(i) = static_cast<int>(i % 3 == 0);  // fluid, solid
   const RunInfo info = sample_info();
   const fs::path path = dir.path() / "one.h5";
-  const XdmfSnapshot record = write_snapshot_file(path, state, 0.125, 42, info);
+  const XdmfSnapshot record = write_snapshot_file(path, state, 0.125, 42, info, {});
   EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"one.h5"});
 
   H5 file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   EXPECT_EQ(read_attribute<double>(file, "time", H5T_NATIVE_DOUBLE), 0.125);
   EXPECT_EQ(read_attribute<long long>(file, "step", H5T_NATIVE_LLONG), 42);
   EXPECT_EQ(read_attribute<long long>(file, "particle_count", H5T_NATIVE_LLONG), 11);
-  EXPECT_EQ(read_attribute<int>(file, "format_version", H5T_NATIVE_INT), 1);
+  EXPECT_EQ(read_attribute<int>(file, "format_version", H5T_NATIVE_INT), 2);
 
-  std::size_t fields = 0;
+  std::map<std::string, const double*> real;
+  std::map<std::string, const int*> integer;
   state.for_each_field([&](const char* name, const auto& view) {
     using T = typename std::decay_t<decltype(view)>::value_type;
-    SCOPED_TRACE(name);
-    H5 set(H5Dopen2(file, ("/fields/" + std::string(name)).c_str(), H5P_DEFAULT));
-    H5 type(H5Dget_type(set));
-    EXPECT_EQ(H5Tget_class(type), std::is_floating_point_v<T> ? H5T_FLOAT : H5T_INTEGER);
-    EXPECT_EQ(H5Tget_size(type), std::is_floating_point_v<T> ? 8u : 4u);
-    EXPECT_EQ(dims_of(set), std::vector<hsize_t>{11});
-    std::vector<T> back(11);
-    const hid_t memory = std::is_floating_point_v<T> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT;
-    EXPECT_GE(H5Dread(set, memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, back.data()), 0);
-    EXPECT_EQ(std::memcmp(back.data(), view.data(), 11 * sizeof(T)), 0);
-    ASSERT_LT(fields, record.fields.size());
-    EXPECT_EQ(record.fields[fields].name, name);
-    EXPECT_EQ(record.fields[fields].integer, std::is_integral_v<T>);
+    if constexpr (std::is_integral_v<T>) integer[name] = view.data();
+    else real[name] = view.data();
+  });
+  std::set<std::string> covered;  // state fields some dataset holds
+  const auto& layout = particle_snapshot_layout();
+  for (const SnapshotDataset& d : layout) {
+    SCOPED_TRACE(d.path);
+    covered.insert(d.sources.begin(), d.sources.end());
+    if (d.integer) {
+      const auto back = read_dataset<int>(file, d.path, H5T_NATIVE_INT, {11});
+      EXPECT_EQ(std::memcmp(back.data(), integer.at(d.sources[0]), 11 * sizeof(int)), 0);
+      continue;
+    }
+    if (d.values == SnapshotValues::vector) {
+      const auto back = read_dataset<double>(file, d.path, H5T_NATIVE_DOUBLE, {11, 3});
+      for (std::size_t i = 0; i < 11; ++i) {
+        EXPECT_TRUE(same_bits(back[3 * i], real.at(d.sources[0])[i])) << i;
+        EXPECT_TRUE(same_bits(back[3 * i + 1], real.at(d.sources[1])[i])) << i;
+        EXPECT_TRUE(same_bits(back[3 * i + 2], 0.0)) << i;
+      }
+      continue;
+    }
+    const auto back = read_dataset<double>(file, d.path, H5T_NATIVE_DOUBLE, {11});
+    for (std::size_t i = 0; i < 11; ++i) {
+      const bool fluid = state.kind(i) == 0;
+      const bool shown = d.values == SnapshotValues::scalar ||
+                         (d.values == SnapshotValues::fluid_only) == fluid;
+      if (shown)
+        EXPECT_TRUE(same_bits(back[i], real.at(d.sources[0])[i])) << i;
+      else
+        EXPECT_TRUE(std::isnan(back[i])) << i;
+    }
+  }
+  // Every field of the state is in the file, and the index lists every attribute dataset.
+  std::size_t fields = 0;
+  state.for_each_field([&](const char* name, const auto&) {
+    EXPECT_EQ(covered.count(name), 1u) << name;
     ++fields;
   });
-  EXPECT_EQ(fields, record.fields.size());
-
-  H5 coordinates(H5Dopen2(file, "/coordinates", H5P_DEFAULT));
-  EXPECT_EQ(dims_of(coordinates), (std::vector<hsize_t>{11, 3}));
-  std::vector<double> xyz(33);
-  EXPECT_GE(H5Dread(coordinates, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, xyz.data()), 0);
-  for (std::size_t i = 0; i < 11; ++i) {
-    EXPECT_EQ(std::memcmp(&xyz[3 * i], &state.x(i), sizeof(double)), 0);
-    EXPECT_EQ(std::memcmp(&xyz[3 * i + 1], &state.y(i), sizeof(double)), 0);
-    EXPECT_EQ(xyz[3 * i + 2], 0.0);
+  EXPECT_EQ(covered.size(), fields);
+  EXPECT_EQ(record.coordinates, "/coordinates");
+  ASSERT_EQ(record.fields.size() + 1, layout.size());
+  for (std::size_t k = 0; k < record.fields.size(); ++k) {
+    EXPECT_EQ(record.fields[k].dataset, layout[k + 1].path);
+    EXPECT_EQ(record.fields[k].components, layout[k + 1].components());
   }
+
   H5 vertices(H5Dopen2(file, "/vertices", H5P_DEFAULT));
   EXPECT_EQ(dims_of(vertices), std::vector<hsize_t>{11});
   std::vector<int> cells(11, -1);
@@ -177,7 +220,7 @@ TEST(SnapshotFile, EveryFieldRoundTripsBitwise) {
 TEST(SnapshotFile, EmptyStateIsAValidSnapshot) {
   TempDir dir;
   const fs::path path = dir.path() / "empty.h5";
-  write_snapshot_file(path, HostState(0), 1.0, 7, sample_info());
+  write_snapshot_file(path, HostState(0), 1.0, 7, sample_info(), {});
   H5 file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   H5 set(H5Dopen2(file, "/fields/rho", H5P_DEFAULT));
   EXPECT_EQ(dims_of(set), std::vector<hsize_t>{0});
@@ -221,8 +264,7 @@ TEST(SnapshotWriter, XdmfListsThreeSnapshotsWithExistingDatasets) {
   const auto grids = blocks(xmf, "<Grid Name=\"snap_", "</Grid>");
   ASSERT_EQ(grids.size(), 3u);
 
-  std::size_t field_count = 0;
-  HostState().for_each_field([&](const char*, const auto&) { ++field_count; });
+  const std::size_t field_count = particle_snapshot_layout().size() - 1;  // the geometry is not one
   for (int k = 0; k < 3; ++k) {
     SCOPED_TRACE("snapshot " + std::to_string(k));
     // Each grid's time, in order, and its own particle count.
@@ -237,11 +279,12 @@ TEST(SnapshotWriter, XdmfListsThreeSnapshotsWithExistingDatasets) {
     EXPECT_NE(grids[k].find(":/vertices</DataItem>\n        </Topology>"), std::string::npos);
     EXPECT_NE(grids[k].find(":/coordinates</DataItem>\n        </Geometry>"), std::string::npos);
 
-    const auto items = blocks(grids[k], "<DataItem ", "</DataItem>");
-    EXPECT_EQ(items.size(), 2 + field_count);  // topology, geometry, one attribute per field
-    EXPECT_EQ(blocks(grids[k], "<Attribute ", ">").size(), field_count);
+    std::vector<std::string> items;  // the datasets; inline items are field data (test below)
+    for (const std::string& item : blocks(grids[k], "<DataItem ", "</DataItem>"))
+      if (attribute(item, "Format") == "HDF") items.push_back(item);
+    EXPECT_EQ(items.size(), 2 + field_count);  // topology, geometry, one attribute per dataset
+    EXPECT_EQ(blocks(grids[k], "Center=\"Node\">", "</Attribute>").size(), field_count);
     for (const std::string& item : items) {
-      EXPECT_EQ(attribute(item, "Format"), "HDF");
       const std::string reference = item.substr(item.find('>') + 1);
       const std::size_t colon = reference.find(':');
       ASSERT_NE(colon, std::string::npos) << reference;
@@ -302,7 +345,7 @@ TEST(SnapshotFile, MissingDirectoryThrowsWithPathAndReason) {
   TempDir dir;
   const fs::path path = dir.path() / "gone" / "snap.h5";
   try {
-    write_snapshot_file(path, sample_state(3, 0), 0, 0, sample_info());
+    write_snapshot_file(path, sample_state(3, 0), 0, 0, sample_info(), {});
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
@@ -317,7 +360,7 @@ TEST(SnapshotWriter, FailureMidwayLeavesNoFile) {
   SnapshotWriter writer(dir.path(), sample_info());
   writer.write(sample_state(4, 0), 0, 0);
   const std::string xmf_before = read_text(writer.xdmf_path());
-  // A state whose last field is shorter: detected after the other fields are already written.
+  // A state whose last field is shorter: refused, naming the field and the file.
   HostState broken = sample_state(6, 1);
   Kokkos::resize(broken.id, 5);
   try {
@@ -374,12 +417,12 @@ class FileSizeLimit {
 TEST(SnapshotFile, DiskFullLeavesPreviousVersionIntact) {
   TempDir dir;
   const fs::path path = dir.path() / "snap.h5";
-  write_snapshot_file(path, sample_state(3, 0), 0.5, 1, sample_info());
+  write_snapshot_file(path, sample_state(3, 0), 0.5, 1, sample_info(), {});
   const std::string before = read_text(path);
   {
     FileSizeLimit limit(64 * 1024);
     try {
-      write_snapshot_file(path, sample_state(20000, 1), 1.5, 2, sample_info());  // ~2 MB
+      write_snapshot_file(path, sample_state(20000, 1), 1.5, 2, sample_info(), {});  // ~2 MB
       FAIL() << "no exception";
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
