@@ -47,11 +47,11 @@ add_test(NAME bench_smoke.bench_table
                  ${capsph_bench_smoke_json})
 set_tests_properties(bench_smoke.bench_table PROPERTIES FIXTURES_REQUIRED bench_smoke_json)
 
-# The speed-accuracy driver (bench/tradeoff.py, docs/tradeoff.md) in its smoke mode: one tiny run
+# The speed-accuracy driver (scripts/tradeoff_study/sweep.py, docs/tradeoff.md) in its smoke mode: one tiny run
 # per reference problem plus a precision row, then its JSON, CSV, Markdown table and Pareto PNG are
 # read back and checked (every row parsed, with a status; measured rows with a value and the
 # program's version). A few seconds; the full sweep (~20 CPU minutes) is run on demand.
 add_test(NAME bench_smoke.tradeoff
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tradeoff.py --smoke
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/tradeoff_study/sweep.py --smoke
                  --capsph $<TARGET_FILE:capsph> --out ${CMAKE_CURRENT_BINARY_DIR}/tradeoff_smoke)
 set_tests_properties(bench_smoke.tradeoff PROPERTIES PROCESSORS 1 TIMEOUT 60)

@@ -2,6 +2,7 @@
 
 #include "analysis/calibration_sigma.hpp"
 #include "analysis/calibration_theta.hpp"
+#include "core/physics_revision.hpp"
 #include "core/version.hpp"
 #include "output/atomic_file.hpp"
 #include "output/run_record.hpp"
@@ -50,6 +51,7 @@ std::string calibration_toml(const SigmaCalibration& c, const std::string& key,
     << "inputs_fingerprint = \"" << key << "\"\n"
     << "code_version = " << toml_string(version_string()) << "\n"
     << "git_description = " << toml_string(git_description()) << "\n"
+    << "physics_revision = " << physics_revision << "\n"
     << "backend = " << toml_string(backend) << "\n"
     << "inputs = " << toml_string(inputs, true) << "\n\n"
     << "[result]\n"

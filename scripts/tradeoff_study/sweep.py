@@ -1,15 +1,16 @@
 #!/usr/bin/python3
 """Speed-accuracy trade of capsph: error against CPU time on three reference problems.
 
-    /usr/bin/python3 bench/tradeoff.py [--capsph PATH] [--out DIR] [--jobs N] [--smoke]
+    /usr/bin/python3 scripts/tradeoff_study/sweep.py [--capsph PATH] [--out DIR] [--jobs N] [--smoke]
                                        [--problems laplace_sigma,...] [--knobs L0,kernel,...]
                                        [--report-only] [--list]
 
 Every setting changes one knob of the cases' default (docs/tradeoff.md) and runs the problem
 with capsph on one OpenMP thread. Writes DIR/tradeoff.{json,csv,md} and tradeoff_pareto.png
 (default DIR: output/tradeoff). --smoke: one tiny run per problem plus a precision row, then
-the files are checked (bench/tradeoff_check.py); this is the ctest entry. --report-only
-redraws the table and the plot from DIR/tradeoff.json.
+the files are checked (scripts/tradeoff_study/check.py); this is the ctest entry. --report-only
+redraws the table and the plot from DIR/tradeoff.json. --update-table rewrites the measured
+table `capsph choose` reads (default data/tradeoff_table.toml) from a full sweep of every problem.
 """
 import argparse
 import concurrent.futures
@@ -21,13 +22,14 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import tradeoff_check  # noqa: E402
-import tradeoff_plot  # noqa: E402
-import tradeoff_report as report  # noqa: E402
-import tradeoff_settings as ts  # noqa: E402
-from tradeoff_problems import PROBLEMS  # noqa: E402
+import check  # noqa: E402
+import plot  # noqa: E402
+import report  # noqa: E402
+import settings as ts  # noqa: E402
+import table  # noqa: E402
+from problems import PROBLEMS  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # the repository
 
 
 def parse_args():
@@ -44,8 +46,17 @@ def parse_args():
     a.add_argument("--smoke", action="store_true", help="tiny runs, then check the files (ctest)")
     a.add_argument("--report-only", action="store_true",
                    help="rewrite table, CSV and plot from OUT/tradeoff.json without running")
+    a.add_argument("--update-table", nargs="?", const=os.path.join(ROOT, "data", "tradeoff_table.toml"),
+                   default=None, metavar="FILE",
+                   help="after a full sweep of every problem, rewrite the measured table `capsph choose` "
+                        "reads (default FILE: data/tradeoff_table.toml)")
     a.add_argument("--list", action="store_true", help="print the settings and stop")
-    return a.parse_args()
+    args = a.parse_args()
+    if args.update_table and (args.smoke or args.knobs or set(args.problems.split(",")) !=
+                              {p.name for p in PROBLEMS}):
+        a.error("--update-table needs the full sweep of every problem (no --smoke, --knobs or "
+                "--problems): the table must describe each problem's default and every knob")
+    return args
 
 
 def plan(args, problems):
@@ -54,11 +65,11 @@ def plan(args, problems):
     out = []
     for p in problems:
         if args.smoke:
-            out.append((p, ts.setting_of(p.default_spacing, "default", "")))
+            out.append((p, p.base))
             if p is problems[0]:  # exercises the precision key, present or not
-                out.append((p, ts.setting_of(p.default_spacing, "precision", "float")))
+                out.append((p, ts.setting_of(p.base, "precision", "float")))
             continue
-        for s in ts.sweep(p.default_spacing, p.spacings):
+        for s in ts.sweep(p.base, p.spacings, p.knob_values):
             if not knobs or s.knob == "default" or s.knob in knobs:
                 out.append((p, s))
     return out
@@ -80,7 +91,7 @@ def remeasure(out, problems, rows, smoke):
         p = by_name.get(r["problem"])
         run_dir = os.path.join(out, r["run_dir"])
         if p and os.path.isdir(run_dir):
-            p.measure(r, run_dir, ts.setting_of(p.default_spacing, r["knob"], r["value"]), smoke)
+            p.measure(r, run_dir, ts.setting_of(p.base, r["knob"], r["value"]), smoke)
 
 
 def write_all(args, problems, rows, meta):
@@ -92,9 +103,12 @@ def write_all(args, problems, rows, meta):
     meta["total_cpu_s"] = sum(r.get("cpu_s", 0) for r in rows)
     report.write_data(args.out, rows, meta)
     png = "tradeoff_pareto.png"
-    tradeoff_plot.draw(problems, rows, refs, os.path.join(args.out, png))
+    plot.draw(problems, rows, refs, os.path.join(args.out, png))
     with open(os.path.join(args.out, "tradeoff.md"), "w") as f:
         f.write(report.markdown(problems, rows, refs, meta, png))
+    if args.update_table:
+        print("tradeoff: measured table", table.write(args.update_table, problems, rows, refs,
+                                                      args.out, meta, ROOT))
 
 
 def main():
@@ -143,7 +157,7 @@ def main():
     print(f"tradeoff: {len(rows)} runs, {meta['total_cpu_s']:.0f} CPU s, "
           f"{meta['total_wall_s']:.0f} s wall; {args.out}/tradeoff.md")
     if args.smoke:
-        bad = tradeoff_check.check(args.out, expected_rows=len(todo))
+        bad = check.check(args.out, expected_rows=len(todo))
         for b in bad:
             print("tradeoff smoke:", b)
         return 1 if bad else 0

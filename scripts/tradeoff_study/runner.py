@@ -74,9 +74,12 @@ def read_run_record(run_dir):
 
 
 def program_of(record):
-    """The version and build entries of a run record or a calibration file."""
+    """The version, physics revision and build entries of a run record or a calibration file
+    (None for an entry an older program did not write)."""
     run = record.get("run", record.get("calibration", {}))
-    return {k: run.get(k, "") for k in ("code_version", "git_description", "build")}
+    out = {k: run.get(k, "") for k in ("code_version", "git_description", "build")}
+    out["physics_revision"] = run.get("physics_revision")
+    return out
 
 
 def read_series(run_dir):

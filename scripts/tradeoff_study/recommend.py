@@ -66,11 +66,11 @@ def per_problem(p, rows, noise):
             out.append(f"  - within {100 * thr:g} % of the reference: no setting of this sweep")
             continue
         notes = []
-        if is_compensation(r, d, p.default_spacing):
+        if is_compensation(r, d, p.base.spacing):
             notes.append(f"by compensation: it moves the answer by "
                          f"{abs(r['measured'] - d['measured']):.2g} {p.unit} from the default, more than "
                          f"the default's own error")
-            honest = cheapest(mine, "error_rel", thr, lambda x: not is_compensation(x, d, p.default_spacing))
+            honest = cheapest(mine, "error_rel", thr, lambda x: not is_compensation(x, d, p.base.spacing))
             if honest:
                 notes.append("cheapest without compensation: " + describe(honest, d, p.unit))
         if finite(noise) and thr * abs(r["reference"]) < 2 * noise:

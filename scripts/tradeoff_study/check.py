@@ -1,6 +1,6 @@
 """Checks the files of a sweep as a reader would find them (the smoke test's assertions).
 
-    /usr/bin/python3 bench/tradeoff_check.py OUT_DIR [EXPECTED_ROWS]
+    /usr/bin/python3 scripts/tradeoff_study/check.py OUT_DIR [EXPECTED_ROWS]
 """
 import csv
 import json
@@ -9,7 +9,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from tradeoff_problems import MEASURED  # noqa: E402
+from problems import MEASURED  # noqa: E402
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 

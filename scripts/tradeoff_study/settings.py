@@ -51,7 +51,7 @@ class Setting:
         if self.knob == "default":
             return "default"
         if self.knob == "L0":
-            return f"L0={self.value * 1e6:.3g}um"
+            return f"L0={self.value * 1e3:.3g}mm" if self.value >= 1e-3 else f"L0={self.value * 1e6:.3g}um"
         return f"{self.knob}={self.value:g}" if isinstance(self.value, float) else \
             f"{self.knob}={self.value}"
 
@@ -75,20 +75,19 @@ class Setting:
         return math.ceil(self.range_over_spacing - 1e-9)
 
 
-def setting_of(default_spacing, knob, value):
-    """The default with one knob changed ("default": nothing changed)."""
-    base = Setting("default", "", default_spacing)
+def setting_of(base, knob, value):
+    """The problem's default setting `base` with one knob changed ("default": nothing changed)."""
     if knob == "default":
         return base
     return dataclasses.replace(base, knob=knob, value=value, **{FIELD_OF_KNOB[knob]: value})
 
 
-def sweep(default_spacing, spacings):
-    """The default setting, then every knob value, one knob at a time."""
-    out = [setting_of(default_spacing, "default", "")]
-    out += [setting_of(default_spacing, "L0", L0) for L0 in spacings
-            if not math.isclose(L0, default_spacing)]
-    out += [setting_of(default_spacing, k, v) for k, values in KNOB_VALUES.items() for v in values]
+def sweep(base, spacings, knob_values=None):
+    """The default setting, then every knob value, one knob at a time (knob_values: the
+    problem's own, default KNOB_VALUES)."""
+    out = [base]
+    out += [setting_of(base, "L0", L0) for L0 in spacings if not math.isclose(L0, base.spacing)]
+    out += [setting_of(base, k, v) for k, values in (knob_values or KNOB_VALUES).items() for v in values]
     return out
 
 

@@ -8,8 +8,8 @@ import json
 import math
 import os
 
-import tradeoff_recommend as recommend
-from tradeoff_problems import MEASURED
+import recommend
+from problems import MEASURED
 
 CSV_COLUMNS = ["problem", "knob", "value", "label", "status", "exit_code", "measured", "unit",
                "scatter", "reference", "error_abs", "error_rel", "change_rel", "cpu_s", "wall_s", "steps", "theta_static",
@@ -149,7 +149,7 @@ def markdown(problems, rows, refs, meta, png_name):
                        f"{recommend.pct(r.get('change_rel'))} | {fmt(r['cpu_s'], 3) if ran(r) else '—'} | "
                        f"{fmt(ratio, 2)} | {fmt(r['wall_s'], 3) if ran(r) else '—'} | {r['status']} |")
         out.append("")
-    out += ["## Recommendations (written by bench/tradeoff_recommend.py from the numbers above)", ""]
+    out += ["## Recommendations (written by scripts/tradeoff_study/recommend.py from the numbers above)", ""]
     out += recommend.recommendations(problems, rows, lambda p: noise_of(p, rows, refs))
     out += ["", "Not applicable: " + "; ".join(f"{k}: {v}" for k, v in meta["not_applicable"].items()) + ".",
             "", f"![Pareto plot]({png_name})", ""]
