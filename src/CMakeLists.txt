@@ -8,9 +8,15 @@ add_library(capsph::core ALIAS capsph_core)
 target_include_directories(capsph_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/kernels>)
-target_link_libraries(capsph_core PUBLIC Kokkos::kokkos toml11::toml11 Eigen3::Eigen
-                                         ${HDF5_C_LIBRARIES})
-target_include_directories(capsph_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(capsph_core PUBLIC Kokkos::kokkos toml11::toml11 Eigen3::Eigen)
+# HDF5 as CMake's imported target where it defines one (3.19+), so the installed package
+# (cmake/CapsphInstall.cmake) names it rather than this machine's library paths.
+if(TARGET hdf5::hdf5)
+  target_link_libraries(capsph_core PUBLIC hdf5::hdf5)
+else()
+  target_link_libraries(capsph_core PUBLIC ${HDF5_C_LIBRARIES})
+  target_include_directories(capsph_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+endif()
 target_compile_features(capsph_core PUBLIC cxx_std_17)
 capsph_set_warnings(capsph_core)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" capsph_build_type)

@@ -85,6 +85,19 @@ foreach(preset quick paper)
            COMMAND $<TARGET_FILE:capsph> study ${CMAKE_SOURCE_DIR}/cases/study_${preset}.toml
                    --check)
 endforeach()
+# The installed CMake package as another project uses it (tests/consumer, cmake/CapsphInstall.cmake):
+# `cmake --install` into a temporary prefix, the consumer configured and built against it alone,
+# a scene run through capsph::core and compared bit for bit with the installed program's run
+# (about 5 s: the consumer is one small file). Not in the sanitizer build, whose library needs
+# the sanitizer runtime the consumer does not link.
+if(NOT CAPSPH_SANITIZE)
+  add_test(NAME consumer.install
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/consumer ${CMAKE_SOURCE_DIR}/cases/hydrostatic_tank.toml
+                   time.max_steps=20)
+  set_tests_properties(consumer.install PROPERTIES PROCESSORS 2 TIMEOUT 600
+                       ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
+endif()
 # The extremes suite (issue 7, docs/extremes.md): substrate speeds 0.0002-200 mm/s, sigma x 10,
 # c at 10 and 3 V_max, a fixed dt at 1x and 2x the stable limit, a single particle, a block one
 # particle thick; each runs stably with its accuracy checked or stops with the right diagnosis,

@@ -1,5 +1,6 @@
 #include "app/study_command.hpp"
 
+#include "app/share_path.hpp"
 #include "core/backend.hpp"
 #include "output/atomic_file.hpp"
 #include "output/run_info.hpp"
@@ -24,11 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The figure script, found from this source file's place in the repository.
-fs::path figure_script() {
-  return fs::path(__FILE__).parent_path().parent_path().parent_path() / "scripts" /
-         "figures_study.py";
-}
+constexpr const char* figure_script = "scripts/figures_study.py";  // in the share directory
 
 int default_jobs(int threads) {
   const unsigned cores = std::thread::hardware_concurrency();
@@ -40,12 +37,14 @@ int default_jobs(int threads) {
 // are visible only to it). A failure is reported, never fatal: the numbers are already written.
 void make_figures(const fs::path& out, std::ostream& log) {
   const std::string python = "/usr/bin/python3";
+  const fs::path script = shared_file(figure_script);
   std::error_code ec;
-  if (!fs::exists(python, ec) || !fs::exists(figure_script(), ec)) {
-    log << "figures: skipped (" << python << " or " << figure_script().string() << " missing)\n";
+  if (!fs::exists(python, ec) || script.empty()) {
+    log << "figures: skipped (" << python << " or " << figure_script << " next to the program "
+        << "missing: share directory '" << share_directory().string() << "')\n";
     return;
   }
-  const ChildJob job{"python3", {figure_script().string(), out.string()}, out / "figures.log"};
+  const ChildJob job{"python3", {script.string(), out.string()}, out / "figures.log"};
   const LaunchReport r = launch_children({job}, 1, python, nullptr, nullptr, nullptr);
   if (r.outcomes.front().succeeded())
     log << "figures: " << (out / "figures").string() << "\n";
