@@ -5,6 +5,7 @@
 //   capsph calibrate SCENE [--radii R1,R2,...] [--set ...] [--out FILE] [--force]
 //                    [--contact-angle [--ratios R1,R2,...] [--branch advancing|receding|both]]
 //   capsph study STUDY_FILE [--out DIR] [--jobs N] [--threads N] [--force] [--no-figures] [--check]
+//   capsph choose QUANTITY --error E [--table FILE] | capsph choose --list
 //   capsph --version | --help
 //
 // Exit codes: 0 success; 1 run-time failure (output, set-up); 2 bad input (command line,
@@ -12,6 +13,7 @@
 // last good snapshot kept); 130 / 143 stopped by SIGINT / SIGTERM (checkpoint written at the end
 // of the current step; docs/reliability.md).
 #include "app/calibrate_command.hpp"
+#include "app/choose_command.hpp"
 #include "app/study_command.hpp"
 #include "core/backend.hpp"
 #include "core/kokkos_compat.hpp"
@@ -213,6 +215,24 @@ int main(int argc, char** argv) {
       "Exit codes: 0 every run completed; 1 a run failed (listed with its log); 2 bad input "
       "(study file, scene, overrides: nothing is written); 130/143 stopped by SIGINT/SIGTERM");
 
+  capsph::ChooseArguments choose;
+  CLI::App* choose_cmd = app.add_subcommand(
+      "choose", "the cheapest measured setting whose error meets a bound (docs/tradeoff.md)");
+  choose_cmd->add_option("quantity", choose.quantity,
+                         "laplace_sigma, sessile_theta, tube_theta_d or dam_break_front "
+                         "(--list: what the table measures)");
+  choose_cmd->add_option("--error", choose.error,
+                         "the error bound against the reference: relative (1% or 0.01) or, for "
+                         "an angle, degrees (0.5deg)");
+  choose_cmd->add_option("--table", choose.table,
+                         "the measured table (default: data/tradeoff_table.toml next to the "
+                         "program)");
+  choose_cmd->add_flag("--list", choose.list, "list the measured quantities and stop");
+  choose_cmd->footer(
+      "Exit codes: 0 a measured setting meets the bound; 1 none does (the most accurate one is "
+      "named); 2 bad input (unknown quantity, malformed bound or table). A table older than the "
+      "physics it describes is reported as a warning on stderr.");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -227,6 +247,11 @@ int main(int argc, char** argv) {
                                                     : capsph::parse_backend(calibrate_backend);
       KokkosSession kokkos(calibrate_threads);
       return capsph::calibrate_command(calibrate, std::cout);
+    }
+    if (*choose_cmd) {
+      if (!choose.list && (choose.quantity.empty() || choose.error.empty()))
+        throw std::invalid_argument("choose: give QUANTITY and --error E, or --list");
+      return capsph::choose_command(choose, std::cout, std::cerr);
     }
     if (*study_cmd) {
       // No Kokkos here: the runs are child processes, the analysis is plain host code.

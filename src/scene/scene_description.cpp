@@ -202,4 +202,18 @@ std::string describe_scene(const Scene& s) {
   return o.str();
 }
 
+std::vector<std::string> parameter_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line, table;
+  while (std::getline(in, line)) {
+    const std::size_t comment = line.find("  #");
+    if (comment != std::string::npos) line.erase(comment);
+    if (line.empty()) continue;
+    if (line[0] == '[') table = line;
+    lines.push_back(line[0] == '[' ? line : table + " " + line);
+  }
+  return lines;
+}
+
 }  // namespace capsph

@@ -7,9 +7,15 @@
 #include "scene/scene.hpp"
 
 #include <string>
+#include <vector>
 
 namespace capsph {
 
 std::string describe_scene(const Scene& scene);
+
+// The lines of a describe_scene() text, trailing comments and blank lines dropped, each
+// prefixed by its table header, so two texts compare line by line and a difference can be named
+// as "[time] end = 2.0". Whole-line comments (provenance) are kept.
+std::vector<std::string> parameter_lines(const std::string& text);
 
 }  // namespace capsph

@@ -368,22 +368,6 @@ Checkpoint read_file(const fs::path& path) {
   return c;
 }
 
-// Splits into lines, dropping trailing comments and blank lines, each prefixed by its table
-// header, so the first difference can be named as "[time] end = 2.0".
-std::vector<std::string> parameter_lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  std::string line, table;
-  while (std::getline(in, line)) {
-    const std::size_t comment = line.find("  #");
-    if (comment != std::string::npos) line.erase(comment);
-    if (line.empty()) continue;
-    if (line[0] == '[') table = line;
-    lines.push_back(line[0] == '[' ? line : table + " " + line);
-  }
-  return lines;
-}
-
 }  // namespace
 
 fs::path checkpoint_path(const fs::path& output_dir) { return output_dir / "checkpoint.h5"; }
