@@ -36,6 +36,7 @@ endif()
 include(cmake/CapsphSanitize.cmake)
 
 add_subdirectory(src)
+include(cmake/CapsphMpi.cmake)
 include(cmake/CapsphInstall.cmake)
 if(CAPSPH_ENABLE_FUZZING)
   add_subdirectory(tests/fuzz)

@@ -79,6 +79,20 @@ add_test(NAME cli.study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_smoke.sh $<TARGET_FILE:capsph>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_study)
 set_tests_properties(cli.study PROPERTIES PROCESSORS 2)
+# The study over 2 MPI ranks (tests/cli/study_mpi.sh, docs/study.md): a failing rank reported
+# run by run, the study resumed, and the result equal to the single-process study bit for bit
+# (about 30 s). Without MPI in the build: the program says so, and refuses a launch of several
+# processes instead of running the study twice into one directory.
+if(CAPSPH_HAVE_MPI)
+  add_test(NAME cli.study_mpi
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_mpi.sh ${MPIEXEC_EXECUTABLE}
+                   $<TARGET_FILE:capsph> ${CMAKE_CURRENT_BINARY_DIR}/cli_study_mpi)
+  set_tests_properties(cli.study_mpi PROPERTIES PROCESSORS 2 TIMEOUT 300)
+else()
+  add_test(NAME cli.study_without_mpi
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_without_mpi.sh $<TARGET_FILE:capsph>
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_study_without_mpi)
+endif()
 # Both study presets are read and planned (every run's scene with its overrides) without running.
 foreach(preset quick paper)
   add_test(NAME cli.study_preset.${preset}

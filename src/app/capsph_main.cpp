@@ -15,6 +15,7 @@
 #include "app/calibrate_command.hpp"
 #include "app/choose_command.hpp"
 #include "app/study_command.hpp"
+#include "app/study_ranks.hpp"
 #include "core/backend.hpp"
 #include "core/kokkos_compat.hpp"
 #include "core/physics_revision.hpp"
@@ -53,7 +54,8 @@ const char* exit_code_text =
 std::string version_text() {
   return std::string("capsph ") + capsph::version_string() + " (" + capsph::git_description() +
          ", Kokkos " + capsph::compat::kokkos_version_string() + ")\nphysics revision " +
-         std::to_string(capsph::physics_revision) + " (src/core/physics_revision.hpp)";
+         std::to_string(capsph::physics_revision) + " (src/core/physics_revision.hpp)\n" +
+         capsph::mpi_description();
 }
 
 // Kokkos for the duration of a command; finalised on every exit path, exceptions included.

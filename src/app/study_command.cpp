@@ -1,11 +1,14 @@
 #include "app/study_command.hpp"
 
 #include "app/share_path.hpp"
+#include "app/study_distribution.hpp"
+#include "app/study_ranks.hpp"
 #include "core/backend.hpp"
 #include "output/atomic_file.hpp"
 #include "output/run_info.hpp"
 #include "scene/scene_description.hpp"
 #include "scene/scene_reader.hpp"
+#include "solver/checkpoint.hpp"
 #include "solver/signals.hpp"
 #include "study/run_analysis.hpp"
 #include "study/run_cache.hpp"
@@ -13,10 +16,15 @@
 #include "study/study_plan.hpp"
 #include "study/study_report.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <ostream>
+#include <sstream>
+#include <stdexcept>
 #include <thread>
 
 namespace capsph {
@@ -27,10 +35,22 @@ namespace {
 
 constexpr const char* figure_script = "scripts/figures_study.py";  // in the share directory
 
+// The cores this process may use (its affinity: under mpirun a rank is often bound to its
+// share of a node), over the threads per run.
 int default_jobs(int threads) {
-  const unsigned cores = std::thread::hardware_concurrency();
-  const int jobs = cores > 0 ? static_cast<int>(cores) / std::max(1, threads) : 1;
-  return std::max(1, jobs);
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  const int cores = sched_getaffinity(0, sizeof set, &set) == 0
+                        ? CPU_COUNT(&set)
+                        : static_cast<int>(std::thread::hardware_concurrency());
+  return std::max(1, cores / std::max(1, threads));
+}
+
+int exit_code_of(const std::exception& e) {
+  const bool bad_input = dynamic_cast<const SceneError*>(&e) ||
+                         dynamic_cast<const CheckpointError*>(&e) ||
+                         dynamic_cast<const std::invalid_argument*>(&e);
+  return bad_input ? 2 : 1;
 }
 
 // Runs scripts/figures_study.py OUT with /usr/bin/python3 (Debian's matplotlib, h5py and numpy
@@ -53,29 +73,100 @@ void make_figures(const fs::path& out, std::ostream& log) {
         << job.log.string() << "\n";
 }
 
-}  // namespace
+// Everything that can be wrong with the input, found on every rank before any file is written.
+struct StudyInputs {
+  StudyConfig config;
+  std::vector<StudyRun> runs;
+  std::vector<std::string> parameters;  // each run's resolved parameters, as it will record them
+  std::string scene_text, scene_name;
+  StudyRun relaxation;
+  std::string relax_parameters;
+};
 
-int study_command(const StudyArguments& args, const std::string& command_line, std::ostream& out) {
+StudyInputs read_inputs(const StudyArguments& args) {
+  StudyInputs in;
+  in.config = read_study_file(args.study_file);
+  if (args.threads > 0) in.config.threads = args.threads;
+  in.runs = plan_study(in.config);
+  for (const StudyRun& r : in.runs) {
+    const Scene scene = read_scene(in.config.scene, r.overrides);
+    in.parameters.push_back(describe_scene(scene));
+    in.scene_text = scene.text;
+    in.scene_name = scene.name;
+  }
+  in.relaxation = plan_relaxation(in.config);
+  in.relax_parameters = describe_scene(read_scene(in.config.scene, in.relaxation.overrides));
+  return in;
+}
+
+// A `capsph run` child of the study's scene with the run's overrides.
+ChildJob run_job(const StudyArguments& args, const StudyInputs& in, const StudyRun& run,
+                 const fs::path& dir, int threads, const fs::path& start_from) {
+  ChildJob job{run.name,
+               {"run", in.config.scene, "--out", dir.string(), "--quiet", "--threads",
+                std::to_string(threads)},
+               dir / "log.txt"};
+  if (!start_from.empty()) job.arguments.insert(job.arguments.end(), {"--start-from", start_from.string()});
+  if (!args.backend.empty()) job.arguments.insert(job.arguments.end(), {"--backend", args.backend});
+  for (const std::string& o : run.overrides) job.arguments.insert(job.arguments.end(), {"--set", o});
+  return job;
+}
+
+// Rank 0's part before the runs: the shared relaxation (unless its directory holds it), on every
+// core of this process, then which runs to run (the others are reused), their directories
+// cleared. Returns "run I J ..." (indices into the plan), or "stop CODE" when the study ends here.
+std::string prepare(const StudyArguments& args, const StudyInputs& in, int jobs,
+                    const fs::path& runs_dir, std::ostream& out) {
+  const StudyConfig& config = in.config;
+  ensure_directory(runs_dir);
+  const fs::path relax_dir = runs_dir / in.relaxation.name;
+  bool relaxed_anew = false;
+  if (!find_cached_run(relax_dir, in.scene_text, in.relax_parameters).reusable || args.force) {
+    std::error_code ec;
+    fs::remove_all(relax_dir, ec);
+    ensure_directory(relax_dir);
+    const ChildJob job = run_job(args, in, in.relaxation, relax_dir, config.threads * jobs, {});
+    out << "capsph study " << config.name << ": relaxing the scene to t = " << config.relax
+        << " s (" << relax_dir.string() << ")\n" << std::flush;
+    const LaunchReport r = launch_children({job}, 1, "", nullptr, nullptr,
+                                           [] { return StopSignalHandler::pending() != 0; });
+    const ChildOutcome& o = r.outcomes.front();
+    if (const int signal = StopSignalHandler::pending()) return "stop " + std::to_string(128 + signal);
+    if (!o.succeeded() || !find_cached_run(relax_dir, in.scene_text, in.relax_parameters).reusable) {
+      out << "capsph study: the relaxation FAILED (exit " << o.exit_code << "), log "
+          << (relax_dir / "log.txt").string() << "\n";
+      return "stop 1";
+    }
+    out << "  relaxed in " << static_cast<long>(o.wall_seconds + 0.5) << " s\n";
+    relaxed_anew = true;
+  }
+  std::string decision = "run";
+  for (std::size_t i = 0; i < in.runs.size(); ++i) {
+    const fs::path dir = runs_dir / in.runs[i].name;
+    if (find_cached_run(dir, in.scene_text, in.parameters[i]).reusable && !args.force &&
+        !relaxed_anew)
+      continue;
+    // A stale or failed directory is replaced as a whole (old snapshots would mislead).
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    ensure_directory(dir);
+    decision += " " + std::to_string(i);
+  }
+  return decision;
+}
+
+int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::string& command_line,
+              std::ostream& out, bool& communicating) {
   const auto study_start = std::chrono::steady_clock::now();
-  // Everything that can be wrong with the input is found here, before any file is written.
-  StudyConfig config = read_study_file(args.study_file);
-  if (args.threads > 0) config.threads = args.threads;
+  const StudyInputs in = read_inputs(args);
+  const StudyConfig& config = in.config;
+  const std::vector<StudyRun>& runs = in.runs;
+  const std::string& scene_text = in.scene_text;
   const int jobs = args.jobs > 0 ? args.jobs
                    : config.jobs > 0 ? config.jobs
                                      : default_jobs(config.threads);
-  const std::vector<StudyRun> runs = plan_study(config);
-  std::vector<std::string> parameters;
-  std::string scene_text, scene_name;
-  for (const StudyRun& r : runs) {
-    const Scene scene = read_scene(config.scene, r.overrides);
-    parameters.push_back(describe_scene(scene));
-    scene_text = scene.text;
-    scene_name = scene.name;
-  }
-  const StudyRun relaxation = plan_relaxation(config);
-  const std::string relax_parameters =
-      describe_scene(read_scene(config.scene, relaxation.overrides));
   if (args.check) {
+    if (!ranks.root()) return 0;
     out << "capsph study " << config.name << ": " << args.study_file << " and its "
         << runs.size() + 1 << " scenes read; runs (relax to t = " << config.relax << " s first):\n";
     for (const StudyRun& r : runs)
@@ -83,39 +174,41 @@ int study_command(const StudyArguments& args, const std::string& command_line, s
           << " s, ends at " << r.end << " s\n";
     return 0;
   }
+  communicating = true;
   const fs::path out_dir =
       args.out.empty() ? fs::path("output/study") / config.name : fs::path(args.out);
   const fs::path runs_dir = out_dir / "runs";
-  ensure_directory(runs_dir);
+  const fs::path relax_dir = runs_dir / in.relaxation.name;
 
-  // The shared relaxation first, on every core the study may use; the other runs branch off it.
-  const fs::path relax_dir = runs_dir / relaxation.name;
-  bool relaxed_anew = false;
-  if (!find_cached_run(relax_dir, scene_text, relax_parameters).reusable || args.force) {
-    std::error_code ec;
-    fs::remove_all(relax_dir, ec);
-    ensure_directory(relax_dir);
-    ChildJob job{relaxation.name,
-                 {"run", config.scene, "--out", relax_dir.string(), "--quiet", "--threads",
-                  std::to_string(config.threads * jobs)},
-                 relax_dir / "log.txt"};
-    if (!args.backend.empty()) job.arguments.insert(job.arguments.end(), {"--backend", args.backend});
-    for (const std::string& o : relaxation.overrides)
-      job.arguments.insert(job.arguments.end(), {"--set", o});
-    out << "capsph study " << config.name << ": relaxing the scene to t = " << config.relax
-        << " s (" << relax_dir.string() << ")\n" << std::flush;
-    const LaunchReport r = launch_children({job}, 1, "", nullptr, nullptr,
-                                           [] { return StopSignalHandler::pending() != 0; });
-    const ChildOutcome& o = r.outcomes.front();
-    if (const int signal = StopSignalHandler::pending()) return 128 + signal;
-    if (!o.succeeded() || !find_cached_run(relax_dir, scene_text, relax_parameters).reusable) {
-      out << "capsph study: the relaxation FAILED (exit " << o.exit_code << "), log "
-          << (relax_dir / "log.txt").string() << "\n";
-      return 1;
-    }
-    out << "  relaxed in " << static_cast<long>(o.wall_seconds + 0.5) << " s\n";
-    relaxed_anew = true;
+  // Rank 0 relaxes and decides; every rank then runs its share of the same list.
+  std::istringstream decision(
+      ranks.broadcast(ranks.root() ? prepare(args, in, jobs, runs_dir, out) : std::string()));
+  std::string word;
+  decision >> word;
+  if (word == "stop") {
+    int code = 1;
+    decision >> code;
+    return code;
   }
+  std::vector<std::size_t> job_run;  // index into runs
+  std::vector<ChildJob> jobs_to_run;
+  std::vector<double> costs;  // simulated seconds after the relaxation
+  for (std::size_t i; decision >> i;) {
+    job_run.push_back(i);
+    jobs_to_run.push_back(
+        run_job(args, in, runs[i], runs_dir / runs[i].name, config.threads, relax_dir));
+    costs.push_back(runs[i].end - in.relaxation.end);
+  }
+  if (ranks.root())
+    out << "capsph study " << config.name << ": " << runs.size() << " runs, "
+        << jobs_to_run.size() << " to run, " << jobs << " at once"
+        << (ranks.size() > 1 ? " on each of " + std::to_string(ranks.size()) + " ranks" : "")
+        << ", output " << out_dir.string() << "\n" << std::flush;
+  const DistributedReport report =
+      run_distributed(ranks, jobs_to_run, costs, jobs, out,
+                      [] { return StopSignalHandler::pending() != 0; });
+  if (!ranks.root()) return std::stoi(ranks.broadcast({}));  // rank 0's exit code
+
   double relaxed_angle = 0;
   {
     const ProbeSeries s =
@@ -124,58 +217,29 @@ int study_command(const StudyArguments& args, const std::string& command_line, s
                                       config.relax, config.steady_tolerance)
                         .mean;
   }
-
   std::vector<StudyRunResult> results(runs.size());
-  std::vector<ChildJob> jobs_to_run;
-  std::vector<std::size_t> job_run;  // index into runs
   for (std::size_t i = 0; i < runs.size(); ++i) {
     StudyRunResult& res = results[i];
     res.run = runs[i];
-    const fs::path dir = runs_dir / runs[i].name;
-    res.log = (dir / "log.txt").string();
-    const CachedRun cached = find_cached_run(dir, scene_text, parameters[i]);
-    if (cached.reusable && !args.force && !relaxed_anew) {
-      res.completed = res.reused = true;
-      res.wall_seconds = cached.wall_time;
-      continue;
-    }
-    // A stale or failed directory is replaced as a whole (old snapshots would mislead).
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-    ensure_directory(dir);
-    ChildJob job{runs[i].name, {"run", config.scene, "--out", dir.string(), "--quiet",
-                                "--threads", std::to_string(config.threads), "--start-from",
-                                relax_dir.string()},
-                 dir / "log.txt"};
-    if (!args.backend.empty()) job.arguments.insert(job.arguments.end(), {"--backend", args.backend});
-    for (const std::string& o : runs[i].overrides) job.arguments.insert(job.arguments.end(), {"--set", o});
-    jobs_to_run.push_back(job);
-    job_run.push_back(i);
+    res.log = (runs_dir / runs[i].name / "log.txt").string();
+    if (std::find(job_run.begin(), job_run.end(), i) != job_run.end()) continue;
+    const CachedRun cached = find_cached_run(runs_dir / runs[i].name, scene_text, in.parameters[i]);
+    res.completed = res.reused = true;
+    res.wall_seconds = cached.wall_time;
   }
-
-  out << "capsph study " << config.name << ": " << runs.size() << " runs, "
-      << jobs_to_run.size() << " to run, " << jobs << " at once, output " << out_dir.string()
-      << "\n";
-  std::size_t done = 0;
-  const LaunchReport report = launch_children(
-      jobs_to_run, jobs, "",
-      [&](const ChildJob& j) { out << "  started  " << j.name << "\n" << std::flush; },
-      [&](const ChildOutcome& o) {
-        ++done;
-        out << "  [" << done << "/" << jobs_to_run.size() << "] " << o.name;
-        if (o.succeeded())
-          out << " done (" << static_cast<long>(o.wall_seconds + 0.5) << " s)\n";
-        else if (!o.started)
-          out << " FAILED: " << o.error << "\n";
-        else
-          out << " FAILED (exit " << o.exit_code << "), log " << (runs_dir / o.name / "log.txt").string() << "\n";
-        out << std::flush;
-      },
-      [] { return StopSignalHandler::pending() != 0; });
-
+  const std::vector<std::string>& parameters = in.parameters;
+  for (std::size_t k = 0; k < report.outcomes.size(); ++k) {
+    const DistributedOutcome& d = report.outcomes[k];
+    if (ranks.size() > 1 && !d.outcome.succeeded())
+      out << "  " << d.outcome.name << " FAILED on rank " << d.rank << " (" << d.host << "): "
+          << (d.outcome.started ? "exit " + std::to_string(d.outcome.exit_code)
+                                : d.outcome.error.empty() ? std::string("not started (stopped)")
+                                                          : d.outcome.error)
+          << ", log " << jobs_to_run[k].log.string() << "\n";
+  }
   for (std::size_t k = 0; k < jobs_to_run.size(); ++k) {
     StudyRunResult& res = results[job_run[k]];
-    const ChildOutcome& o = report.outcomes[k];
+    const ChildOutcome& o = report.outcomes[k].outcome;
     res.exit_code = o.started ? o.exit_code : -1;
     if (!o.succeeded()) continue;
     const CachedRun record = find_cached_run(runs_dir / res.run.name, scene_text,
@@ -197,14 +261,14 @@ int study_command(const StudyArguments& args, const std::string& command_line, s
 
   const std::vector<StudyFit> fits = fit_study(results, config);
   StudyTiming timing;
-  timing.jobs = jobs;
+  timing.jobs = jobs * ranks.size();
   timing.max_parallel = report.max_parallel;
   timing.ran = static_cast<int>(jobs_to_run.size());
   timing.reused = static_cast<int>(runs.size() - jobs_to_run.size());
   timing.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - study_start).count();
   RunInfo info;
-  info.scene_name = scene_name;
+  info.scene_name = in.scene_name;
   info.scene_file = config.scene;
   info.scene_text = scene_text;
   info.parameters = "# study file: " + args.study_file + "\n" + describe_study(config);
@@ -216,11 +280,35 @@ int study_command(const StudyArguments& args, const std::string& command_line, s
   out << "written: " << (out_dir / "study.csv").string() << ", " << (out_dir / "fits.csv").string()
       << ", " << (out_dir / "summary.txt").string() << "\n";
 
-  if (const int signal = StopSignalHandler::pending()) return 128 + signal;
-  if (!args.no_figures) make_figures(out_dir, out);
+  int code = 0;
   for (const StudyRunResult& r : results)
-    if (!r.completed) return 1;
-  return 0;
+    if (!r.completed) code = 1;
+  if (const int signal = StopSignalHandler::pending()) code = 128 + signal;
+  else if (!args.no_figures) make_figures(out_dir, out);
+  ranks.broadcast(std::to_string(code));
+  return code;
+}
+
+}  // namespace
+
+int study_command(const StudyArguments& args, const std::string& command_line, std::ostream& out) {
+  const StudyRanks ranks;
+  bool communicating = false;
+  try {
+    return run_study(ranks, args, command_line, out, communicating);
+  } catch (const std::exception& e) {
+    if (ranks.size() == 1) throw;
+    // An error in the input is found by every rank alike, before they talk: rank 0 reports it,
+    // the others end quietly with the same code. Later, a rank that fails cannot be waited
+    // for: it reports itself and ends every rank.
+    if (!communicating) {
+      if (ranks.root()) throw;
+      return exit_code_of(e);
+    }
+    std::cerr << "capsph: error on rank " << ranks.rank() << " (" << ranks.host()
+              << "): " << e.what() << "\n" << std::flush;
+    ranks.abort(exit_code_of(e));
+  }
 }
 
 }  // namespace capsph
