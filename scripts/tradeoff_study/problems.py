@@ -82,6 +82,20 @@ def run_model(run_dir):
     return read_run_record(run_dir).get("run", {}).get("parameters", "")
 
 
+class OneRunProblem:
+    """A problem measured from a single `capsph run` of its scene (the subclass gives
+    overrides() and measure())."""
+
+    def model(self, run_dir):
+        return run_model(run_dir)
+
+    def run(self, capsph, root, s, run_dir, smoke):
+        child = capsph_run(capsph, os.path.join(root, self.scene), run_dir, self.overrides(s, smoke))
+        row = {"status": status_of(child, "discretisation.precision"), "exit_code": child.exit_code,
+               "cpu_s": child.cpu_seconds, "wall_s": child.wall_seconds}
+        return self.measure(row, run_dir, s, smoke)
+
+
 class LaplaceSigma:
     name, quantity, unit = "laplace_sigma", "sigma", "N/m"
     title = "Laplace drop: sigma"
@@ -141,7 +155,7 @@ class LaplaceSigma:
         return row
 
 
-class SessileTheta:
+class SessileTheta(OneRunProblem):
     name, quantity, unit = "sessile_theta", "theta", "deg"
     title = "Sessile drop: static contact angle"
     scene = "cases/sessile_drop.toml"
@@ -170,15 +184,6 @@ class SessileTheta:
               f"time.end={ts.num(end)}", "output.snapshot_interval=0",
               f"output.series_interval={ts.num(series)}"]
         return o
-
-    def model(self, run_dir):
-        return run_model(run_dir)
-
-    def run(self, capsph, root, s, run_dir, smoke):
-        child = capsph_run(capsph, os.path.join(root, self.scene), run_dir, self.overrides(s, smoke))
-        row = {"status": status_of(child, "discretisation.precision"), "exit_code": child.exit_code,
-               "cpu_s": child.cpu_seconds, "wall_s": child.wall_seconds}
-        return self.measure(row, run_dir, s, smoke)
 
     def measure(self, row, run_dir, s, smoke):
         end, window = (self.smoke_end, self.smoke_window) if smoke else (self.end, self.window)
@@ -276,7 +281,7 @@ class TubeThetaD:
         return row
 
 
-class DamBreakFront:
+class DamBreakFront(OneRunProblem):
     name, quantity, unit = "dam_break_front", "front", "m"
     title = "Dam break: front position at t = 0.2 s"
     scene = "cases/dam_break.toml"
@@ -307,15 +312,6 @@ class DamBreakFront:
         if s.precision:
             o.append(f"discretisation.precision={s.precision}")
         return o
-
-    def model(self, run_dir):
-        return run_model(run_dir)
-
-    def run(self, capsph, root, s, run_dir, smoke):
-        child = capsph_run(capsph, os.path.join(root, self.scene), run_dir, self.overrides(s, smoke))
-        row = {"status": status_of(child, "discretisation.precision"), "exit_code": child.exit_code,
-               "cpu_s": child.cpu_seconds, "wall_s": child.wall_seconds}
-        return self.measure(row, run_dir, s, smoke)
 
     def measure(self, row, run_dir, s, smoke):
         record = read_run_record(run_dir)

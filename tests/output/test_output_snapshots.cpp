@@ -1,6 +1,7 @@
 // Particle snapshots and their XDMF index (docs/output_format.md): every field round-trips bit
 // for bit, the run metadata is in /run, particles.xmf points at datasets that exist with the
 // stated shapes and types, and a failed write never leaves a file under the final name.
+#include "support/h5_reading.hpp"
 #include "support/temp_dir.hpp"
 #include "output/hdf5_support.hpp"
 #include "output/snapshot_writer.hpp"
@@ -77,40 +78,11 @@ HostState sample_state(std::size_t n, int seed) {
   return state;
 }
 
-// Minimal HDF5 reading helpers for the checks (the C API, as a user without capsph would).
-struct H5 {
-  hid_t id;
-  explicit H5(hid_t i) : id(i) { EXPECT_GE(i, 0); }
-  ~H5() {
-    if (id >= 0) H5Idec_ref(id);
-  }
-  operator hid_t() const { return id; }
-};
-
-std::vector<hsize_t> dims_of(hid_t set) {
-  H5 space(H5Dget_space(set));
-  std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
-  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-  return dims;
-}
-
-std::string read_string(hid_t loc, const char* name) {
-  H5 set(H5Dopen2(loc, name, H5P_DEFAULT));
-  H5 type(H5Dget_type(set));
-  EXPECT_EQ(H5Tget_class(type), H5T_STRING);
-  EXPECT_EQ(H5Tget_cset(type), H5T_CSET_UTF8);
-  std::string value(H5Tget_size(type), '\0');
-  EXPECT_GE(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.data()), 0);
-  return value.substr(0, value.find('\0'));
-}
-
-template <class T>
-T read_attribute(hid_t loc, const char* name, hid_t memory_type) {
-  H5 attribute(H5Aopen(loc, name, H5P_DEFAULT));
-  T value{};
-  EXPECT_GE(H5Aread(attribute, memory_type, &value), 0);
-  return value;
-}
+using capsph::testing::dims_of;
+using capsph::testing::H5;
+using capsph::testing::read_attribute;
+using capsph::testing::read_string;
+using capsph::testing::same_bits;
 
 void expect_run_group(hid_t file, const RunInfo& info) {
   H5 run(H5Gopen2(file, "run", H5P_DEFAULT));
@@ -126,19 +98,15 @@ void expect_run_group(hid_t file, const RunInfo& info) {
   });
 }
 
+// The dataset at `path`, expected to have the shape `expected`.
 template <class T>
 std::vector<T> read_dataset(hid_t file, const std::string& path, hid_t memory_type,
-                            std::vector<hsize_t> expected_dims) {
-  H5 set(H5Dopen2(file, path.c_str(), H5P_DEFAULT));
-  EXPECT_EQ(dims_of(set), expected_dims) << path;
-  std::size_t count = 1;
-  for (hsize_t d : expected_dims) count *= d;
-  std::vector<T> values(count);
-  EXPECT_GE(H5Dread(set, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), 0) << path;
+                            const std::vector<hsize_t>& expected) {
+  std::vector<hsize_t> dims;
+  std::vector<T> values = capsph::testing::read_dataset<T>(file, path, memory_type, dims);
+  EXPECT_EQ(dims, expected) << path;
   return values;
 }
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // Every dataset of the layout holds the state's values bit for bit: scalars as they are, the
 // components of each vector in columns 0 and 1 with z = 0, split fields on their own kind and

@@ -3,6 +3,7 @@
 // z = 0, the material, kind and group names, density and pressure split so that solids carry
 // NaN in the fluid's arrays, step and time as field data, and snapshots at the requested times.
 #include "support/case_files.hpp"
+#include "support/h5_reading.hpp"
 #include "support/temp_dir.hpp"
 #include "core/backend.hpp"
 #include "scene/scene_reader.hpp"
@@ -25,49 +26,18 @@ namespace {
 using namespace capsph;
 namespace fs = std::filesystem;
 
-struct H5 {
-  hid_t id;
-  explicit H5(hid_t i) : id(i) { EXPECT_GE(i, 0); }
-  ~H5() {
-    if (id >= 0) H5Idec_ref(id);
-  }
-  operator hid_t() const { return id; }
-};
+using capsph::testing::H5;
+using capsph::testing::read_strings;
+using capsph::testing::same_bits;
 
 std::vector<double> read_doubles(hid_t file, const char* path, std::vector<hsize_t>& dims) {
-  H5 set(H5Dopen2(file, path, H5P_DEFAULT));
-  H5 space(H5Dget_space(set));
-  dims.assign(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)), 0);
-  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-  std::size_t count = 1;
-  for (hsize_t d : dims) count *= d;
-  std::vector<double> values(count);
-  EXPECT_GE(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), 0);
-  return values;
-}
-
-std::vector<std::string> read_strings(hid_t file, const char* path) {
-  H5 set(H5Dopen2(file, path, H5P_DEFAULT));
-  H5 type(H5Dget_type(set));
-  H5 space(H5Dget_space(set));
-  const std::size_t n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
-  const std::size_t size = H5Tget_size(type);
-  std::vector<char> packed(n * size);
-  if (n > 0) EXPECT_GE(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()), 0);
-  std::vector<std::string> names;
-  for (std::size_t k = 0; k < n; ++k) names.emplace_back(packed.data() + k * size);
-  return names;
+  return capsph::testing::read_dataset<double>(file, path, H5T_NATIVE_DOUBLE, dims);
 }
 
 template <class T>
 T root_attribute(hid_t file, const char* name, hid_t type) {
-  H5 attribute(H5Aopen(file, name, H5P_DEFAULT));
-  T value{};
-  EXPECT_GE(H5Aread(attribute, type, &value), 0);
-  return value;
+  return capsph::testing::read_attribute<T>(file, name, type);
 }
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // The inline value of the field-data attribute `name` in one <Grid> of the index ("" if none).
 std::string field_data(const std::string& grid, const std::string& name) {
