@@ -5,7 +5,7 @@
 #                                             include them ("solver/run_driver.hpp")
 #   PREFIX/lib/cmake/capsph/                  capsphConfig.cmake: find_package(capsph) gives
 #                                             the targets as capsph::<name>
-#   PREFIX/share/capsph/{scripts,cases}       what the program finds next to itself (below)
+#   PREFIX/share/capsph/{scripts,cases,data}  what the program finds next to itself (below)
 # A consumer: find_package(capsph REQUIRED) and target_link_libraries(app PRIVATE capsph::core);
 # tests/consumer is one, built against an install by ctest (consumer.install).
 include(GNUInstallDirs)
@@ -46,10 +46,11 @@ install(FILES ${CMAKE_BINARY_DIR}/capsphConfig.cmake ${CMAKE_BINARY_DIR}/capsphC
 # Files the program finds next to itself (src/app/share_path.hpp): in an install under
 # PREFIX/share/capsph, in the build tree under BUILD/share/capsph (links to the sources, so an
 # edited script is used without a rebuild).
-set(CAPSPH_SHARED_DIRS scripts cases)
+set(CAPSPH_SHARED_DIRS scripts cases data)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/capsph/scripts
         FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE PATTERN "cmake" EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/capsph/cases)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/capsph/data)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/capsph)
 foreach(dir ${CAPSPH_SHARED_DIRS})
   if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/capsph/${dir})

@@ -93,6 +93,13 @@ else()
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_without_mpi.sh $<TARGET_FILE:capsph>
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_study_without_mpi)
 endif()
+# `capsph choose` against the committed measured table (data/tradeoff_table.toml,
+# tests/cli/check_choose.py): its choices are the table's cheapest per bound, an unmeetable
+# bound exits 1, stale copies (a changed wall model, another physics revision) are warned.
+add_test(NAME cli.choose
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_choose.py
+                 $<TARGET_FILE:capsph> ${CMAKE_SOURCE_DIR}/data/tradeoff_table.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_choose)
 # Both study presets are read and planned (every run's scene with its overrides) without running.
 foreach(preset quick paper)
   add_test(NAME cli.study_preset.${preset}

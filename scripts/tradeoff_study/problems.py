@@ -296,7 +296,7 @@ class DamBreakFront(OneRunProblem):
     reference_text = ("the front at the finest L0 (5 mm, 4x the particles per length), other knobs at "
                       "the default: the converged value. Front: the largest x of a fluid particle, "
                       "from the left wall (the column's initial width is 1 m), at t = 0.2 s, when it "
-                      "has run about 0.45 m and before it reaches the far wall")
+                      "has run about 0.43 m and before it reaches the far wall")
     end, smoke_end = 0.2, 0.002
 
     def overrides(self, s, smoke):

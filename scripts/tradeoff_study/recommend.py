@@ -39,9 +39,12 @@ def cheapest(rows, key, threshold, keep=lambda r: True):
 
 
 def is_compensation(r, d, default_spacing):
+    """Closer to the reference than the default, but by moving the answer further than the
+    default's own error (not a finer L0): close here, not shown to be converged. A setting
+    further from the reference than the default is simply worse, not a compensation."""
     refining = r["knob"] == "L0" and r["value"] < default_spacing
     return (not refining and r is not d and finite(r.get("error_abs")) and finite(d.get("error_abs"))
-            and abs(r["measured"] - d["measured"]) > d["error_abs"])
+            and r["error_abs"] < d["error_abs"] and abs(r["measured"] - d["measured"]) > d["error_abs"])
 
 
 def describe(r, d, unit):

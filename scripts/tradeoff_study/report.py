@@ -119,7 +119,7 @@ def summary(problems, rows):
             err = (f"{recommend.pct(r.get('error_rel'))} ({recommend.pct(r.get('change_rel'))})"
                    if finite(r.get("measured")) else r["status"].split(" (")[0])
             if r["knob"] == "L0":
-                err = f"{r['value'] * 1e6:.3g} um: {err}"
+                err = f"{r['label'].split('=', 1)[1]}: {err}"
             cells += [err, fmt(r["cpu_s"] / d["cpu_s"], 2) if d and d["cpu_s"] > 0 else "—"]
         out.append(f"| {key} | " + " | ".join(cells) + " |")
     return out

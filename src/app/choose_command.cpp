@@ -2,12 +2,14 @@
 
 #include "app/share_path.hpp"
 #include "core/physics_revision.hpp"
+#include "output/run_info.hpp"
 #include "tradeoff/tradeoff_choice.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <ostream>
 #include <stdexcept>
+#include <vector>
 
 namespace capsph {
 
@@ -47,9 +49,11 @@ void print_setting(const TradeoffProblem& p, const TradeoffSetting& s, std::ostr
     out << "    the cases' default: nothing to change\n";
     return;
   }
-  out << "    apply with:";
-  for (const std::string& o : s.set) out << " --set " << o;
-  out << "\n";
+  // As a shell would take them back (a strength table has spaces and braces).
+  std::vector<const char*> words;
+  for (const std::string& o : s.set) words.insert(words.end(), {"--set", o.c_str()});
+  out << "    apply with: " << command_line_string(static_cast<int>(words.size()), words.data())
+      << "\n";
 }
 
 
@@ -89,8 +93,11 @@ int choose_command(const ChooseArguments& args, std::ostream& out, std::ostream&
       << "  reference " << figure(p.reference, 6) << " " << p.unit << " ("
       << p.reference_source << "); measured with capsph " << p.code_version << " ("
       << p.git_description << "), physics revision " << p.physics_revision << "\n"
+      << "  wall model: " << wall_model(p) << "\n"
       << "  wanted: error at most " << bound_text(p, target) << "; " << c.candidates
-      << " measured settings, one knob at a time (" << table.file << ")\n";
+      << " measured settings, one knob at a time (" << table.file << ")\n"
+      << "  a setting's --set values change the measured default run: " << p.scene << " with "
+      << "the table's " << p.overrides.size() << " overrides\n";
   if (!c.chosen) {
     out << "no measured setting meets " << bound_text(p, target) << ".\n";
     if (c.most_accurate) {
@@ -103,12 +110,14 @@ int choose_command(const ChooseArguments& args, std::ostream& out, std::ostream&
   }
   out << "cheapest setting that meets it:\n";
   print_setting(p, *c.chosen, out);
-  if (p.is_angle() && std::isfinite(p.default_setting().scatter) &&
-      (target.degrees ? target.value : target.value * std::fabs(p.reference)) <
-          2 * p.default_setting().scatter)
-    out << "  note: the bound is below twice the angle's own scatter (" +
-               figure(p.default_setting().scatter, 2) + " deg): the measurement cannot tell "
-               "settings apart at this level\n";
+  // The angle's own scatter near the reference (the reference setting's, else the default's).
+  double scatter = p.default_setting().scatter;
+  for (const TradeoffSetting& s : p.settings)
+    if (s.label == p.reference_source && std::isfinite(s.scatter)) scatter = s.scatter;
+  if (p.is_angle() && std::isfinite(scatter) &&
+      (target.degrees ? target.value : target.value * std::fabs(p.reference)) < 2 * scatter)
+    out << "  note: the bound is below twice the angle's own scatter (" + figure(scatter, 2) +
+               " deg): the measurement cannot tell settings apart at this level\n";
   if (c.chosen->compensation) {
     out << "  note: it is near the reference by compensation (it moves the answer further from "
            "the default than the default's own error), not shown to be converged";

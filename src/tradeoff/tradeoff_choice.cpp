@@ -117,4 +117,19 @@ std::vector<std::string> staleness(const TradeoffProblem& problem, int physics_r
   return reasons;
 }
 
+std::string wall_model(const TradeoffProblem& problem) {
+  std::string out, table;
+  for (const std::string& line : physics_lines(problem.model)) {
+    const std::string header = line.substr(0, line.find(' '));  // "[repulsive_wall]", "[[wall]]"
+    const bool walls = (header.find("wall") != std::string::npos ||
+                        header.find("interfacial") != std::string::npos) &&
+                       header != "[[wall]]";
+    if (!walls || line == header) continue;
+    const std::string entry = line.substr(header.size() + 1);
+    out += header == table ? ", " + entry : (out.empty() ? "" : "; ") + header + " " + entry;
+    table = header;
+  }
+  return out.empty() ? "none" : out;
+}
+
 }  // namespace capsph

@@ -45,4 +45,10 @@ SettingChoice choose_setting(const TradeoffProblem& problem,
 //   model, forces, kernel, materials, geometry), or no longer reads.
 std::vector<std::string> staleness(const TradeoffProblem& problem, int physics_revision);
 
+// The wall model a problem was measured with, from its recorded model: the tables whose name
+// says wall or interfacial (a repulsive wall, an interfacial viscosity, a wall treatment added
+// later), not the walls' geometry ([[wall]]), as "[repulsive_wall] strength = 3.0, range = ...;
+// ..."; "none" when there are none.
+std::string wall_model(const TradeoffProblem& problem);
+
 }  // namespace capsph

@@ -118,6 +118,16 @@ TEST(TradeoffChoice, StalenessNamesTheRevisionAndThePhysicsThatChanged) {
   EXPECT_TRUE(same.empty()) << same.front();
 }
 
+TEST(TradeoffChoice, TheWallModelIsTheWallTablesOfTheModel) {
+  capsph::testing::TempDir dir;
+  const TradeoffTable t = table_from(dir, table_text(1));
+  // The sessile case: a Monaghan-Kajtar repulsive wall and no interfacial viscosity.
+  const std::string w = wall_model(*t.find("tube_theta_d"));
+  EXPECT_EQ(w.rfind("[repulsive_wall] strength = 3.0, range = 0.0", 0), 0u) << w;
+  EXPECT_EQ(w.find("[[wall]]"), std::string::npos) << w;
+  EXPECT_EQ(w.find(';'), std::string::npos) << w;  // one table
+}
+
 TEST(TradeoffChoice, ErrorBounds) {
   EXPECT_DOUBLE_EQ(parse_error_target("1%").value, 0.01);
   EXPECT_DOUBLE_EQ(parse_error_target("2.5 %").value, 0.025);
