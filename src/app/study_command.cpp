@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <initializer_list>
 #include <iostream>
 #include <ostream>
 #include <sstream>
@@ -106,9 +107,12 @@ ChildJob run_job(const StudyArguments& args, const StudyInputs& in, const StudyR
                {"run", in.config.scene, "--out", dir.string(), "--quiet", "--threads",
                 std::to_string(threads)},
                dir / "log.txt"};
-  if (!start_from.empty()) job.arguments.insert(job.arguments.end(), {"--start-from", start_from.string()});
-  if (!args.backend.empty()) job.arguments.insert(job.arguments.end(), {"--backend", args.backend});
-  for (const std::string& o : run.overrides) job.arguments.insert(job.arguments.end(), {"--set", o});
+  auto add = [&job](std::initializer_list<std::string> words) {
+    job.arguments.insert(job.arguments.end(), words);
+  };
+  if (!start_from.empty()) add({"--start-from", start_from.string()});
+  if (!args.backend.empty()) add({"--backend", args.backend});
+  for (const std::string& o : run.overrides) add({"--set", o});
   return job;
 }
 
@@ -131,8 +135,10 @@ std::string prepare(const StudyArguments& args, const StudyInputs& in, int jobs,
     const LaunchReport r = launch_children({job}, 1, "", nullptr, nullptr,
                                            [] { return StopSignalHandler::pending() != 0; });
     const ChildOutcome& o = r.outcomes.front();
-    if (const int signal = StopSignalHandler::pending()) return "stop " + std::to_string(128 + signal);
-    if (!o.succeeded() || !find_cached_run(relax_dir, in.scene_text, in.relax_parameters).reusable) {
+    if (const int signal = StopSignalHandler::pending())
+      return "stop " + std::to_string(128 + signal);
+    if (!o.succeeded() ||
+        !find_cached_run(relax_dir, in.scene_text, in.relax_parameters).reusable) {
       out << "capsph study: the relaxation FAILED (exit " << o.exit_code << "), log "
           << (relax_dir / "log.txt").string() << "\n";
       return "stop 1";

@@ -81,7 +81,8 @@ DistributedReport run_distributed(const StudyRanks& ranks, const std::vector<Chi
           out << " FAILED: " << o.error << "\n";
         else
           for (const ChildJob& j : my_jobs)
-            if (j.name == o.name) out << " FAILED (exit " << o.exit_code << "), log " << j.log.string() << "\n";
+            if (j.name == o.name)
+              out << " FAILED (exit " << o.exit_code << "), log " << j.log.string() << "\n";
         out << std::flush;
       },
       should_stop);

@@ -42,7 +42,10 @@ std::vector<SnapshotDataset> snapshot_layout(
   std::vector<SnapshotDataset> layout;
   layout.push_back({snapshot_geometry_name, std::string("/") + snapshot_geometry_name,
                     SnapshotValues::vector, {"x", "y"}, false});
-  for (const auto& [name, integer] : fields) {
+  for (const auto& field : fields) {
+    // Not a structured binding: C++17 lambdas cannot capture those (clang refuses).
+    const std::string& name = field.first;
+    const bool integer = field.second;
     if (name == "x" || name == "y") continue;
     const auto rule = std::find_if(std::begin(vector_rules), std::end(vector_rules),
                                    [&](const VectorRule& r) { return name == r.x || name == r.y; });
@@ -68,10 +71,11 @@ std::vector<SnapshotDataset> snapshot_layout(
 const std::vector<SnapshotDataset>& particle_snapshot_layout() {
   static const std::vector<SnapshotDataset> layout = [] {
     std::vector<std::pair<std::string, bool>> fields;
-    ParticleState<Kokkos::HostSpace>().for_each_field([&fields](const char* name, const auto& view) {
-      using T = typename std::decay_t<decltype(view)>::non_const_value_type;
-      fields.emplace_back(name, std::is_integral_v<T>);
-    });
+    ParticleState<Kokkos::HostSpace>().for_each_field(
+        [&fields](const char* name, const auto& view) {
+          using T = typename std::decay_t<decltype(view)>::non_const_value_type;
+          fields.emplace_back(name, std::is_integral_v<T>);
+        });
     return snapshot_layout(fields);
   }();
   return layout;
@@ -80,7 +84,8 @@ const std::vector<SnapshotDataset>& particle_snapshot_layout() {
 std::vector<std::pair<std::string, std::vector<std::string>>> legend_entries(
     const SnapshotLegend& legend) {
   // Index order of ParticleKind (core/types.hpp).
-  static_assert(static_cast<int>(ParticleKind::fluid) == 0 && static_cast<int>(ParticleKind::solid) == 1);
+  static_assert(static_cast<int>(ParticleKind::fluid) == 0 &&
+                static_cast<int>(ParticleKind::solid) == 1);
   return {{"material", legend.material}, {"kind", {"fluid", "solid"}}, {"group", legend.group}};
 }
 

@@ -37,8 +37,9 @@ struct FieldRef {
 };
 
 // The values of one dataset of the layout, as float64 (int datasets are written directly).
-std::vector<double> dataset_values(const SnapshotDataset& d, const std::map<std::string, FieldRef>& by_name,
-                                   const int* kind, std::size_t n) {
+std::vector<double> dataset_values(const SnapshotDataset& d,
+                                   const std::map<std::string, FieldRef>& by_name, const int* kind,
+                                   std::size_t n) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (d.values == SnapshotValues::vector) {
     const Real* x = by_name.at(d.sources[0]).real;

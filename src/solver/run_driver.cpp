@@ -165,7 +165,8 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
   Cadence checkpoint{options.checkpoint_interval, done.next_checkpoint};
   // Writes the rows and snapshots that are due; `final` forces both for the current step.
   auto sample = [&](bool final) {
-    const bool want_row = (row.due(sim->time(), sim->dt()) || final) && done.last_row_step != sim->steps();
+    const bool want_row =
+        (row.due(sim->time(), sim->dt()) || final) && done.last_row_step != sim->steps();
     const bool want_snap =
         (snap.due(sim->time(), sim->dt()) || final) && done.last_snapshot_step != sim->steps();
     if (!want_row && !want_snap) return;

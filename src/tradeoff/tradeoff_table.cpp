@@ -22,7 +22,8 @@ constexpr double none = std::numeric_limits<double>::quiet_NaN();
 std::vector<std::string> strings(const Table& t, const std::string& key) {
   const toml::value* v = t.find(key);
   if (!v) return {};
-  if (!v->is_array()) t.fail(key, "expected an array of strings, got " + detail::describe_value(*v));
+  if (!v->is_array())
+    t.fail(key, "expected an array of strings, got " + detail::describe_value(*v));
   std::vector<std::string> out;
   for (std::size_t i = 0; i < v->as_array().size(); ++i) {
     const toml::value& item = v->as_array()[i];

@@ -17,7 +17,8 @@ struct TradeoffSetting {
   std::string status;  // "ok", "not steady", "fit warning", "bad input: ...", ...
   // NaN where the setting has no such figure (not measured, no scatter).
   double measured, scatter, error_abs, error_rel, change_rel, cpu_s;
-  bool compensation = false;     // near the reference only by moving further than the default's error
+  // Near the reference only by moving further than the default's error (not converged).
+  bool compensation = false;
   std::vector<std::string> set;  // --set values in place of the default's
 };
 

@@ -114,7 +114,7 @@ std::vector<T> read_dataset(hid_t file, const std::string& path, hid_t memory_ty
 TEST(SnapshotFile, EveryDatasetHoldsTheStateBitwise) {
   TempDir dir;
   HostState state = sample_state(11, 3);
-  for (std::size_t i = 0; i < 11; ++i) state.kind(i) = static_cast<int>(i % 3 == 0);  // fluid, solid
+  for (std::size_t i = 0; i < 11; ++i) state.kind(i) = static_cast<int>(i % 3 == 0);  // 0/1 kinds
   const RunInfo info = sample_info();
   const fs::path path = dir.path() / "one.h5";
   const XdmfSnapshot record = write_snapshot_file(path, state, 0.125, 42, info, {});

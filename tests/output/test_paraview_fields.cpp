@@ -41,7 +41,8 @@ T root_attribute(hid_t file, const char* name, hid_t type) {
 
 // The inline value of the field-data attribute `name` in one <Grid> of the index ("" if none).
 std::string field_data(const std::string& grid, const std::string& name) {
-  const std::string open = "<Attribute Name=\"" + name + "\" AttributeType=\"Scalar\" Center=\"Grid\">";
+  const std::string open =
+      "<Attribute Name=\"" + name + "\" AttributeType=\"Scalar\" Center=\"Grid\">";
   const std::size_t at = grid.find(open);
   if (at == std::string::npos) return "";
   const std::size_t start = grid.find('>', grid.find("<DataItem", at)) + 1;
