@@ -57,7 +57,10 @@ for p in table["problem"]:
         if not got or got.group(1) != expected:
             fail(f"{p['name']} --error {bound}: chose {got and got.group(1)}, the table's cheapest is {expected}", r)
         if r.stderr:
-            fail(f"{p['name']}: the table is reported stale against the program that reads it", r)
+            # The committed table must describe this capsph: after a physics change (a raised
+            # physics_revision, new wall keys, an edited case) this fails until it is re-measured.
+            fail(f"{p['name']}: the committed table is stale for this capsph; re-measure it with "
+                 "scripts/tradeoff --update-table (docs/tradeoff.md, Re-measuring)", r)
         checked += 1
     if p["unit"] == "deg":
         absolute = candidates(p, "error_abs")
