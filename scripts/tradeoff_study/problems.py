@@ -77,6 +77,15 @@ def strength_note(record, s):
     return ""
 
 
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def case_file(scene):
+    """A case of the repository, parsed: the sweep follows its wall and its strengths."""
+    with open(os.path.join(ROOT, scene), "rb") as f:
+        return tomllib.load(f)
+
+
 def run_model(run_dir):
     """The resolved parameters a `capsph run` recorded (run.toml), or ""."""
     return read_run_record(run_dir).get("run", {}).get("parameters", "")
@@ -167,7 +176,7 @@ class SessileTheta(OneRunProblem):
                       "the default: the converged value. The calibration's 65-degree target is not used: "
                       "the advancing angle moves ~3 degrees per 0.016 of s_ls/s_ll (stick-slip, "
                       "docs/sessile.md), so it measures the calibration, not the numerics")
-    ratio = 2.976e-2 / 3.72e-2  # s_ls/s_ll of the case file (0.8, advancing start)
+    solid = "solid"  # the substrate's material in the case
     end, window = 12e-3, 3e-3
     smoke_end, smoke_window = 4e-4, 2e-4
 
@@ -175,7 +184,10 @@ class SessileTheta(OneRunProblem):
         end = self.smoke_end if smoke else self.end
         series = 2e-5 if smoke else 1e-4
         t = s.wall_layers() * s.spacing  # substrate as thick as the pair-force range
-        o = ts.common_overrides(s, materials=2, liquid_solid=("solid", self.ratio)) + ts.wall_overrides(s)
+        case = case_file(self.scene)
+        o = ts.common_overrides(s, materials=2,
+                                liquid_solid=(self.solid, ts.liquid_solid_ratio(case, self.solid)))
+        o += ts.wall_overrides(s, case)
         o += [f"block.substrate.min=[-2.4e-3, {ts.num(-t)}]",
               f"domain.min=[-2.5e-3, {ts.num(-(t + s.spacing))}]",
               # the probes' fit window [2h, 5h] of the calibration (8h reaches the other line)
@@ -209,7 +221,7 @@ class TubeThetaD:
     reference_value = None
     reference_text = ("theta_d at the finest L0 (25 um, the paper's resolution), other knobs at the "
                       "default, same protocol: the converged value (the tube has no known answer)")
-    ratio = 2.75e-2 / 3.72e-2  # s_ls/s_ll of the case file (static angle ~67 degrees)
+    solid = "wall"  # the walls' and the substrate's material in the case
     speed, ramp = 0.02, 5e-4
     relax, move, window = 20e-3, 8e-3, 4e-3
     smoke_relax, smoke_move, smoke_window = 3e-4, 3e-4, 1.5e-4
@@ -219,7 +231,10 @@ class TubeThetaD:
         relax = self.smoke_relax if smoke else self.relax
         series = 2e-5 if smoke else 1e-4
         t = s.wall_layers() * s.spacing
-        o = ts.common_overrides(s, materials=2, liquid_solid=("wall", self.ratio)) + ts.wall_overrides(s)
+        case = case_file(self.scene)
+        o = ts.common_overrides(s, materials=2,
+                                liquid_solid=(self.solid, ts.liquid_solid_ratio(case, self.solid)))
+        o += ts.wall_overrides(s, case)
         o += [f"wall.tube.layers={s.wall_layers()}",
               f"block.substrate.min=[0.0, {ts.num(-t)}]",
               f"domain.min=[{ts.num(-(t + s.spacing))}, -1.5e-3]",

@@ -16,7 +16,6 @@ CALIBRATION_RATIO = 1.027  # measured / continuum sigma of the cases' spline at 
 # fixed shape the continuum sigma per unit strength grows as (range/L0)^4, so the liquid-solid
 # strength of a ratio r at range k L0 is r * S_LL_6 * (6/k)^4: the same scaling the program uses.
 S_LL_6 = 0.037174182178060435
-WALL_K_AT_6L0_50UM = 3.0   # m^2/s^2: docs/sessile.md section 1, at range 0.3 mm
 
 # Values tried for each knob (besides the default); L0 values are per problem.
 KNOB_VALUES = {
@@ -116,9 +115,26 @@ def common_overrides(s, materials, liquid_solid=None):
     return o
 
 
-def wall_overrides(s):
-    """Monaghan-Kajtar wall: range pinned at 1.3 L0 (its default, the kernel's h, would move with
-    the h knob and a range of 2.5 L0 blows drops off the wall, docs/sessile.md); K scaled as
-    1/range, since it holds off the bulk pressure that balances the cohesive virial ~ sigma/range."""
-    return [f"repulsive_wall.range={num(1.3 * s.spacing)}",
-            f"repulsive_wall.strength={num(WALL_K_AT_6L0_50UM * 3e-4 / s.pair_range)}"]
+def wall_overrides(s, case):
+    """Monaghan-Kajtar wall of the case (`case`: its parsed TOML), scaled with the setting. A
+    range of 0 in the case (the kernel's h, which the h knob would move, and a range of 2.5 L0
+    blows drops off the wall, docs/sessile.md) is pinned at 1.3 L0; another keeps its ratio to
+    the case's L0. K scales as 1/pair-range from the case's (it holds off the bulk pressure that
+    balances the cohesive virial ~ sigma/range)."""
+    wall = case.get("repulsive_wall")
+    if wall is None:
+        return []
+    case_spacing = case["discretisation"]["spacing"]
+    case_range = case["pair_force"]["range"]
+    reach = 1.3 * s.spacing if wall.get("range", 0.0) == 0 else wall["range"] / case_spacing * s.spacing
+    return [f"repulsive_wall.range={num(reach)}",
+            f"repulsive_wall.strength={num(wall['strength'] * case_range / s.pair_range)}"]
+
+
+def liquid_solid_ratio(case, solid):
+    """s_ls / s_ll of the case's pair-force strengths (the liquid is material "liquid")."""
+    strength = {frozenset((e["a"], e["b"])): e.get("s") for e in case["pair_force"]["strength"]}
+    ll, ls = strength.get(frozenset(["liquid"])), strength.get(frozenset(["liquid", solid]))
+    if ll is None or ls is None:
+        raise SystemExit(f"tradeoff: the case gives no s for liquid-liquid and liquid-{solid}")
+    return ls / ll
