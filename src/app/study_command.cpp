@@ -78,6 +78,7 @@ void make_figures(const fs::path& out, std::ostream& log) {
 struct StudyInputs {
   StudyConfig config;
   std::vector<StudyRun> runs;
+  std::vector<std::string> warnings;  // of the study protocol
   std::vector<std::string> parameters;  // each run's resolved parameters, as it will record them
   std::string scene_text, scene_name;
   StudyRun relaxation;
@@ -89,6 +90,7 @@ StudyInputs read_inputs(const StudyArguments& args) {
   in.config = read_study_file(args.study_file);
   if (args.threads > 0) in.config.threads = args.threads;
   in.runs = plan_study(in.config);
+  in.warnings = study_protocol_warnings(in.config);
   for (const StudyRun& r : in.runs) {
     const Scene scene = read_scene(in.config.scene, r.overrides);
     in.parameters.push_back(describe_scene(scene));
@@ -176,8 +178,9 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
     out << "capsph study " << config.name << ": " << args.study_file << " and its "
         << runs.size() + 1 << " scenes read; runs (relax to t = " << config.relax << " s first):\n";
     for (const StudyRun& r : runs)
-      out << "  " << r.name << ": moves " << r.motion_start << "-" << r.motion_stop
-          << " s, ends at " << r.end << " s\n";
+      out << "  " << r.name << ": " << (r.rest ? "at rest " : "moves ") << r.motion_start << "-"
+          << r.motion_stop << " s, ends at " << r.end << " s\n";
+    for (const std::string& w : in.warnings) out << "protocol: " << w << "\n";
     return 0;
   }
   communicating = true;
@@ -215,14 +218,8 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
                       [] { return StopSignalHandler::pending() != 0; });
   if (!ranks.root()) return std::stoi(ranks.broadcast({}));  // rank 0's exit code
 
-  double relaxed_angle = 0;
-  {
-    const ProbeSeries s =
-        probe_series(read_series((relax_dir / "series.csv").string()), config.probes);
-    relaxed_angle = window_statistics(s.time, s.theta, config.relax * (1 - config.steady_window),
-                                      config.relax, config.steady_tolerance)
-                        .mean;
-  }
+  const RelaxedAngle relaxed =
+      analyse_relaxation(read_series((relax_dir / "series.csv").string()), config);
   std::vector<StudyRunResult> results(runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) {
     StudyRunResult& res = results[i];
@@ -259,13 +256,13 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
     try {
       res.measured = analyse_run(read_series((runs_dir / res.run.name / "series.csv").string()),
                                  res.run, config);
-      res.measured.theta_static = relaxed_angle;  // the shared rest state's
+      res.measured.theta_static = relaxed.theta.mean;  // the shared rest state's
     } catch (const SeriesError& e) {
       res.measured.note = e.what();
     }
   }
 
-  const std::vector<StudyFit> fits = fit_study(results, config);
+  const std::vector<StudyFit> fits = fit_study(results, config, relaxed);
   StudyTiming timing;
   timing.jobs = jobs * ranks.size();
   timing.max_parallel = report.max_parallel;
@@ -281,8 +278,8 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
   info.backend = args.backend.empty() ? backend_name(available_backends().front()) : args.backend;
   info.threads = config.threads;
   info.command_line = command_line;
-  write_study_report(out_dir, results, fits, config, timing, info);
-  out << study_summary(results, fits, config, timing);
+  write_study_report(out_dir, results, fits, config, timing, info, in.warnings);
+  out << study_summary(results, fits, config, timing, in.warnings);
   out << "written: " << (out_dir / "study.csv").string() << ", " << (out_dir / "fits.csv").string()
       << ", " << (out_dir / "summary.txt").string() << "\n";
 

@@ -9,6 +9,9 @@
 //
 // History: 1 = the physics of the speed-accuracy sweep in docs/tradeoff.md (Monaghan-Kajtar
 // repulsive walls, dynamic-boundary solid particles, the spline pair force).
+// 2 = walls the liquid touches (the [boundary] table, docs/walls.md: extrapolated wall pressure,
+// the Monaghan-Kajtar force as a guard), the smooth interfacial force, the tube and sessile
+// cases recalibrated on them.
 namespace capsph {
-inline constexpr int physics_revision = 1;
+inline constexpr int physics_revision = 2;
 }  // namespace capsph

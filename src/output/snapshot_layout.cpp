@@ -21,8 +21,8 @@ constexpr VectorRule vector_rules[] = {
     {"surface_normal", "surface_nx", "surface_ny"},
 };
 // Fields the solver computes for every particle but that mean different things for fluid and
-// for solid particles: the wall particles' density and pressure (dynamic boundaries) would set
-// the colour range of the fluid's. Each is written twice, NaN where the other kind is: ParaView
+// for solid particles: the wall particles' density and pressure (a dynamic boundary's, or the
+// pressure extrapolated from the fluid, docs/walls.md) would set the colour range of the fluid's. Each is written twice, NaN where the other kind is: ParaView
 // leaves NaN out of a data range and draws it in its NaN colour.
 constexpr const char* split_by_kind[] = {"rho", "p"};
 constexpr const char* solid_prefix = "solid_";

@@ -5,10 +5,12 @@
 #include "forces/partner_data.hpp"
 #include "motion/prescribed_motion.hpp"
 #include "neighbours/cell_list.hpp"
+#include "neighbours/contact_lists.hpp"
 #include "scene/scene.hpp"
 #include "solver/time_step.hpp"
 #include "state/particle_state.hpp"
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,29 +32,23 @@ struct ForceParameters {
   bool laminar = false;
   bool fluid_only_density = false;
   bool clamp_negative_pressure = true;
-  bool solids_in_sums = true;  // false with repulsive walls
+  bool solids_in_sums = true;  // false with the repulsive wall model
+  bool extrapolated_walls = false;  // solids' p and rho extrapolated from the fluid (docs/walls.md)
+  Real solid_viscous_coupling = 1;  // 1: no-slip walls in the laminar term, 0: free slip
   Real gravity_x = 0, gravity_y = 0;
 
-  // Capillary terms (kernels/forces/capillary_forces.hpp)
+  // Capillary terms (solver/stages/capillary_stages.hpp)
   PairForceShape pair_shape = PairForceShape::none;
   Real pair_range = 0, spline_repulsion = 1.303, spline_attraction = 1, spline_ratio = 0.85;
   int num_materials = 0;
   bool repulsive_wall = false;
   Real wall_k_over_beta = 0, wall_h = 0;
-  bool interfacial = false;
+  bool interfacial = false, interfacial_smooth = false;
   Real interfacial_eta = 0, interfacial_cutoff = 0;
+  Real interfacial_contact_count = 0, interfacial_contact_weight = 0;  // N_c, S_c (smooth form)
 
   // Largest interaction distance of any enabled term (the neighbour grid's cell size).
   Real max_cutoff() const;
-};
-
-// The views a force evaluation reads besides the particle state.
-template <class MemorySpace>
-struct ForceContext {
-  CellListView<MemorySpace> cells;
-  MaterialTable<MemorySpace> materials;
-  Kokkos::View<const Real*, MemorySpace> pair_strength;  // num_materials^2
-  PartnerData<MemorySpace> partners;  // filled for the state's current order (fill_partner_data)
 };
 
 // What a Simulation holds besides the particles and the scene: enough, with the state in its
@@ -63,7 +59,14 @@ struct RestartPoint {
   Real dt = 0;  // the step the next step() takes (before the driver's limit_next_step)
   bool warned_fixed_dt = false;
   std::vector<std::string> warnings;
+  // Where the particles were binned at the last neighbour build, in the state's order: the
+  // continued run rebuilds the same list and rebuilds it again when the uninterrupted run would
+  // (empty: bin anew, as at a start).
+  std::vector<Real> binned_x, binned_y;
 };
+
+template <class ExecSpace>
+class ForceStage;
 
 template <class ExecSpace>
 class Simulation {
@@ -80,6 +83,8 @@ class Simulation {
   // then uses the other scene's last accelerations, as a restart would.
   Simulation(const Scene& scene, const ParticleState<Kokkos::HostSpace>& state,
              const RestartPoint& point);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
 
   // Advances one step of dt(); afterwards dt() is the step the next call takes.
   // Throws DivergenceError with a diagnosis when the state stops being valid.
@@ -98,7 +103,13 @@ class Simulation {
   State& state() { return state_; }
   const Scene& scene() const { return scene_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
-  RestartPoint restart_point() const { return {time_, steps_, dt_, warned_fixed_dt_, warnings_}; }
+  RestartPoint restart_point() const;
+
+  // Neighbour builds so far (the cell list is reused while no particle has moved more than
+  // half the skin since the last, docs/solver.md).
+  long neighbour_builds() const { return builds_; }
+  // The largest interaction distance of the scene's terms (the list's reach is this + the skin).
+  Real interaction_cutoff() const { return params_.max_cutoff(); }
 
   // Host view of the state: no copy on host backends.
   ParticleState<Kokkos::HostSpace> host_state() const;
@@ -110,7 +121,10 @@ class Simulation {
   struct SetUpOnly {};
   // Parameters, materials, motions and the grid; the public constructors finish the set-up.
   Simulation(const Scene& scene, const ParticleState<Kokkos::HostSpace>& state, SetUpOnly);
-  void build_neighbours();
+  // Bins the particles (from `binned` positions when given: a restart), puts the state into
+  // cell order and rebuilds what depends on the order: partner data, contact lists.
+  void build_neighbours(const RestartPoint* binned = nullptr);
+  [[noreturn]] void report_outside(const CellListReport& report) const;
   void evaluate_forces();
   void measure_max_acceleration();  // sets max_acceleration_ (+inf if any is not finite)
   void check_compression();         // one warning when the fluid compresses beyond WCSPH's bound
@@ -126,9 +140,11 @@ class Simulation {
   Kokkos::View<PrescribedMotion*, memory_space> motions_;
   Kokkos::View<Real*, memory_space> pair_strength_;
   PartnerData<memory_space> partners_;
-  using Evaluation = void (*)(const ForceParameters&, const ForceContext<memory_space>&, State&);
-  Evaluation force_evaluation_ = nullptr;
-  Evaluation capillary_evaluation_ = nullptr;  // null when the scene has no capillary term
+  std::vector<std::unique_ptr<ForceStage<ExecSpace>>> stages_;  // solver/force_stages.hpp
+  ContactLists<ExecSpace> contacts_;  // rebuilt with the cell list
+  int n_fluid_ = 0;  // fluid particles, first in the state's (cell list's) order
+  Real skin_ = 0;    // of the cell list (m)
+  long builds_ = 0;
 
   Real time_ = 0;
   long steps_ = 0;

@@ -122,7 +122,8 @@ std::string wall_model(const TradeoffProblem& problem) {
   for (const std::string& line : physics_lines(problem.model)) {
     const std::string header = line.substr(0, line.find(' '));  // "[repulsive_wall]", "[[wall]]"
     const bool walls = (header.find("wall") != std::string::npos ||
-                        header.find("interfacial") != std::string::npos) &&
+                        header.find("interfacial") != std::string::npos ||
+                        header == "[boundary]") &&
                        header != "[[wall]]";
     if (!walls || line == header) continue;
     const std::string entry = line.substr(header.size() + 1);

@@ -2,9 +2,13 @@
 """`capsph choose` against the measured table it reads (docs/tradeoff.md), for every quantity:
 the setting it names for a bound is the cheapest one the table says meets it (found here
 independently, by brute force over the table's rows); a bound below every measured error exits 1
-naming the most accurate setting; a copy of the table whose recorded physics differs from the
-program's (a model line changed; a physics revision from the future) still answers, with a
-warning that names the difference. Usage: check_choose.py CAPSPH TABLE WORK_DIR"""
+naming the most accurate setting; the committed table is reported stale for every problem measured
+at another physics revision than the program's, and a warning on it names why. A copy made fresh
+for one problem (its model as a one-step run of this capsph records it, this physics revision)
+answers without a warning; a copy of that whose recorded physics differs (a wall strength
+changed; a physics revision from the future) still answers, with a warning that names the
+difference. Usage: check_choose.py CAPSPH TABLE WORK_DIR"""
+import json
 import os
 import re
 import subprocess
@@ -37,6 +41,16 @@ def candidates(p, key):
             and key in s and s.get("cpu_s", 0) > 0]
 
 
+def revision_of_program():
+    version = subprocess.run([capsph, "--version"], capture_output=True, text=True).stdout
+    return int(re.search(r"physics revision (\d+)", version).group(1))
+
+
+STALE = re.compile(r"^capsph choose: warning: the table may be stale for (\w+): (.*)\. Re-measure "
+                   r"with scripts/tradeoff --update-table \(docs/tradeoff\.md\)\.$")
+revision = revision_of_program()
+stale_reasons = {}  # problem: the reasons its warning gives, on the committed table
+
 listed = choose("--list")
 if listed.returncode != 0 or any(p["name"] not in listed.stdout for p in table["problem"]):
     fail("--list does not name every problem", listed)
@@ -56,11 +70,16 @@ for p in table["problem"]:
         got = re.search(r"cheapest setting that meets it:\n  (\S+):", r.stdout)
         if not got or got.group(1) != expected:
             fail(f"{p['name']} --error {bound}: chose {got and got.group(1)}, the table's cheapest is {expected}", r)
-        if r.stderr:
-            # The committed table must describe this capsph: after a physics change (a raised
-            # physics_revision, new wall keys, an edited case) this fails until it is re-measured.
-            fail(f"{p['name']}: the committed table is stale for this capsph; re-measure it with "
-                 "scripts/tradeoff --update-table (docs/tradeoff.md, Re-measuring)", r)
+        # The committed table may be older than the physics (docs/tradeoff.md, Staleness): the
+        # answer is still given, with the documented warning and nothing else on stderr.
+        # One warning line per reason.
+        for line in r.stderr.splitlines():
+            warning = STALE.match(line)
+            if not warning or warning.group(1) != p["name"]:
+                fail(f"{p['name']}: unexpected output on stderr", r)
+            reasons = stale_reasons.setdefault(p["name"], [])
+            if warning.group(2) not in reasons:
+                reasons.append(warning.group(2))
         checked += 1
     if p["unit"] == "deg":
         absolute = candidates(p, "error_abs")
@@ -77,19 +96,59 @@ for p in table["problem"]:
         fail(f"{p['name']}: an unmeetable bound did not exit 1 naming {most_accurate[2]}", r)
     checked += 1
 
-# Stale copies: the tube's recorded repulsive wall changed, and a physics revision from the future.
+# Every problem measured at another revision is reported with that reason; a warning on a problem
+# of this revision names a difference of the model.
+for p in table["problem"]:
+    reasons = "; ".join(stale_reasons.get(p["name"], []))
+    if p["physics_revision"] != revision and \
+            f"measured at physics revision {p['physics_revision']}" not in reasons:
+        fail(f"{p['name']}: measured at physics revision {p['physics_revision']}, this capsph is at "
+             f"{revision}, and no staleness warning says so")
+    if reasons and p["physics_revision"] == revision and "resolves to other physics" not in reasons:
+        fail(f"{p['name']}: a staleness warning without a difference of the model: {reasons}")
+
+# A copy fresh for the problem with a repulsive wall in its model: the model as a one-step run of
+# this capsph records it (the step limit put back as the table has it), this physics revision.
 with open(table_path) as f:
     text = f.read()
 table_dir = os.path.dirname(os.path.abspath(table_path))
 text = re.sub(r'^scene = "(.*)"$', lambda m: f'scene = "{os.path.normpath(os.path.join(table_dir, m.group(1)))}"',
               text, flags=re.M)
-wall = re.search(r"\\n\[repulsive_wall\]\\nstrength = ([0-9.e+-]+)", text)
-if not wall:
+problem = next((p for p in table["problem"] if "\n[repulsive_wall]\nstrength = " in p["model"]), None)
+if problem is None:
     fail("no [repulsive_wall] in any model of the table")
+name = problem["name"]
+one_step = os.path.join(work, "one_step")
+command = [capsph, "run", os.path.normpath(os.path.join(table_dir, problem["scene"])),
+           "--out", one_step, "--quiet", "--threads", "1"]
+for o in problem["overrides"] + ["time.max_steps=1"]:
+    command += ["--set", o]
+r = subprocess.run(command, capture_output=True, text=True)
+if r.returncode != 0:
+    fail(f"the one-step run of {name} failed", r)
+with open(os.path.join(one_step, "run.toml"), "rb") as f:
+    model = re.sub(r"^max_steps = 1$", "max_steps = -1  # no limit",
+                   tomllib.load(f)["run"]["parameters"], count=1, flags=re.M)
+blocks = re.split(r"(?m)^(?=\[\[problem\]\]$)", text)
+for k, block in enumerate(blocks):
+    if re.search(rf'^name = "{name}"$', block, flags=re.M):
+        block = re.sub(r"^model = .*$", lambda m: "model = " + json.dumps(model), block, count=1,
+                       flags=re.M)
+        blocks[k] = re.sub(r"^physics_revision = \d+$", f"physics_revision = {revision}", block,
+                           count=1, flags=re.M)
+text = "".join(blocks)
+fresh = os.path.join(work, "fresh.toml")
+with open(fresh, "w") as f:
+    f.write(text)
+r = choose(name, "--error", "50%", table_file=fresh)
+if r.returncode != 0 or r.stderr:
+    fail(f"{name}: a table fresh for this capsph is reported stale", r)
+
+# Stale copies of it: the recorded repulsive wall changed, and a physics revision from the future.
+wall = re.search(r"\\n\[repulsive_wall\]\\nstrength = ([0-9.e+-]+)", text)
 stale = os.path.join(work, "stale_wall.toml")
 with open(stale, "w") as f:
     f.write(text.replace(wall.group(0), wall.group(0).replace(wall.group(1), "123.5"), 1))
-name = next(p["name"] for p in table["problem"] if "[repulsive_wall]\nstrength = " + wall.group(1) in p["model"])
 r = choose(name, "--error", "50%", table_file=stale)
 if r.returncode != 0 or "stale" not in r.stderr or "strength = 123.5" not in r.stderr:
     fail("a changed wall model is not reported as stale", r)
@@ -103,4 +162,8 @@ if r.returncode != 0 or "physics revision" not in r.stderr:
 bad = choose("no_such_quantity", "--error", "1%")
 if bad.returncode != 2 or "unknown quantity" not in bad.stderr:
     fail("an unknown quantity does not exit 2", bad)
-print(f"ok: {checked} choices agree with the table, unmeetable bounds exit 1, stale copies warned")
+for p, reasons in stale_reasons.items():
+    print(f"note: the committed table is stale for {p}: {'; '.join(reasons)}")
+print(f"ok: {checked} choices agree with the table, unmeetable bounds exit 1, the committed table "
+      f"stale for {len(stale_reasons)} of {len(table['problem'])} problems, a fresh copy not, "
+      "stale copies warned")

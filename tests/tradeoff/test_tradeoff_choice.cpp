@@ -121,11 +121,14 @@ TEST(TradeoffChoice, StalenessNamesTheRevisionAndThePhysicsThatChanged) {
 TEST(TradeoffChoice, TheWallModelIsTheWallTablesOfTheModel) {
   capsph::testing::TempDir dir;
   const TradeoffTable t = table_from(dir, table_text(1));
-  // The sessile case: a Monaghan-Kajtar repulsive wall and no interfacial viscosity.
+  // The sessile case: the extrapolated wall with the Monaghan-Kajtar force as its guard
+  // (cases/sessile_drop.toml), no interfacial viscosity.
   const std::string w = wall_model(*t.find("tube_theta_d"));
-  EXPECT_EQ(w.rfind("[repulsive_wall] strength = 3.0, range = 0.0", 0), 0u) << w;
+  EXPECT_EQ(w.rfind("[boundary] model = \"extrapolated\", viscous = \"free_slip\"; ", 0), 0u) << w;
+  EXPECT_NE(w.find("; [repulsive_wall] strength = 3.0, range = 2.25e-05"), std::string::npos) << w;
   EXPECT_EQ(w.find("[[wall]]"), std::string::npos) << w;
-  EXPECT_EQ(w.find(';'), std::string::npos) << w;  // one table
+  EXPECT_EQ(w.find("interfacial"), std::string::npos) << w;
+  EXPECT_EQ(w.find(';'), w.rfind(';')) << w;  // two tables
 }
 
 TEST(TradeoffChoice, ErrorBounds) {
