@@ -95,7 +95,9 @@ else()
 endif()
 # `capsph choose` against the committed measured table (data/tradeoff_table.toml,
 # tests/cli/check_choose.py): its choices are the table's cheapest per bound, an unmeetable
-# bound exits 1, stale copies (a changed wall model, another physics revision) are warned.
+# bound exits 1, the committed table is warned stale where its physics revision is not this
+# program's, a copy made fresh by a one-step run is not, stale copies of it (a changed wall model,
+# another physics revision) are (about 4 s).
 add_test(NAME cli.choose
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_choose.py
                  $<TARGET_FILE:capsph> ${CMAKE_SOURCE_DIR}/data/tradeoff_table.toml

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # capsph study over MPI ranks (docs/study.md, "Over MPI") on the smoke study
-# (tests/study/smoke_study.toml, 16 runs of a 120-particle tube), with 2 ranks:
+# (tests/study/smoke_study.toml, 18 runs of a 120-particle tube, rest branches included), with
+# 2 ranks:
 #   1. the single-process study, the reference;
 #   2. 2 ranks, rank 1 unable to write more than 4 KiB to a file (ulimit -f in an MPMD launch;
 #      the ranks talk over TCP, as shared memory would need bigger files): every run of rank 1
@@ -25,6 +26,7 @@ args=(study "$study" --jobs 1 --no-figures)
 
 "$capsph" "${args[@]}" --out "$work/single" >"$work/single.txt" 2>&1 ||
   { cat "$work/single.txt"; fail "the single-process study exited $?"; }
+runs=$(ls -d "$work"/single/runs/*/ | grep -vc '/relax/$')  # the plan's runs, the relaxation not
 
 "${launch[@]}" --mca btl self,tcp -np 1 "$capsph" "${args[@]}" --out "$work/mpi" : \
   -np 1 bash -c "ulimit -f 4; exec \"$capsph\" $(printf '%q ' "${args[@]}") --out \"$work/mpi\"" \
@@ -39,7 +41,7 @@ echo "failing rank: exit 1, $failed runs reported failed on rank 1"
 
 "${launch[@]}" -np 2 "$capsph" "${args[@]}" --out "$work/mpi" >"$work/resumed.txt" 2>&1 ||
   { cat "$work/resumed.txt"; fail "the resumed study exited $?"; }
-grep -q "$failed runs ran ($((16 - failed)) reused)" "$work/resumed.txt" ||
+grep -q "$failed runs ran ($((runs - failed)) reused)" "$work/resumed.txt" ||
   { cat "$work/resumed.txt"; fail "the resumed study did not rerun exactly the $failed failed runs"; }
 grep -q 'relaxing the scene' "$work/resumed.txt" && fail "the resumed study relaxed again"
 
@@ -53,4 +55,4 @@ for run in "$work"/single/runs/*/; do
   /usr/bin/python3 "$here/cli/check_restart.py" compare "$run" "$work/mpi/runs/$name" >/dev/null ||
     fail "run $name differs from the single-process study"
 done
-echo "ok: 2 ranks equal the single-process study bit for bit ($(ls "$work/single/runs" | wc -l) runs)"
+echo "ok: 2 ranks equal the single-process study bit for bit ($runs runs and the relaxation)"

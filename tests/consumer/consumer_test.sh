@@ -15,7 +15,7 @@ prefix=$work/prefix
 
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" || { cat "$work/install.log"; fail "cmake --install"; }
 for f in lib/cmake/capsph/capsphConfig.cmake lib/cmake/capsph/capsphTargets.cmake bin/capsph \
-         include/capsph/solver/run_driver.hpp include/capsph/forces/fluid_forces.hpp \
+         include/capsph/solver/run_driver.hpp include/capsph/forces/momentum_pairs.hpp \
          share/capsph/scripts/figures_study.py share/capsph/cases/dam_break.toml \
          share/capsph/data/tradeoff_table.toml; do
   [ -e "$prefix/$f" ] || fail "the install has no $f"
