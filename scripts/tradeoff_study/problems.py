@@ -91,6 +91,14 @@ def run_model(run_dir):
     return read_run_record(run_dir).get("run", {}).get("parameters", "")
 
 
+def wetting_overrides(s, scene, solid):
+    """A wetting problem's overrides for setting s: the common ones with the case's liquid-solid
+    strength ratio kept, and the case's wall model scaled to the setting."""
+    case = case_file(scene)
+    strength = (solid, ts.liquid_solid_ratio(case, solid))
+    return ts.common_overrides(s, materials=2, liquid_solid=strength) + ts.wall_overrides(s, case)
+
+
 class OneRunProblem:
     """A problem measured from a single `capsph run` of its scene (the subclass gives
     overrides() and measure())."""
@@ -184,10 +192,7 @@ class SessileTheta(OneRunProblem):
         end = self.smoke_end if smoke else self.end
         series = 2e-5 if smoke else 1e-4
         t = s.wall_layers() * s.spacing  # substrate as thick as the pair-force range
-        case = case_file(self.scene)
-        o = ts.common_overrides(s, materials=2,
-                                liquid_solid=(self.solid, ts.liquid_solid_ratio(case, self.solid)))
-        o += ts.wall_overrides(s, case)
+        o = wetting_overrides(s, self.scene, self.solid)
         o += [f"block.substrate.min=[-2.4e-3, {ts.num(-t)}]",
               f"domain.min=[-2.5e-3, {ts.num(-(t + s.spacing))}]",
               # the probes' fit window [2h, 5h] of the calibration (8h reaches the other line)
@@ -231,10 +236,7 @@ class TubeThetaD:
         relax = self.smoke_relax if smoke else self.relax
         series = 2e-5 if smoke else 1e-4
         t = s.wall_layers() * s.spacing
-        case = case_file(self.scene)
-        o = ts.common_overrides(s, materials=2,
-                                liquid_solid=(self.solid, ts.liquid_solid_ratio(case, self.solid)))
-        o += ts.wall_overrides(s, case)
+        o = wetting_overrides(s, self.scene, self.solid)
         o += [f"wall.tube.layers={s.wall_layers()}",
               f"block.substrate.min=[0.0, {ts.num(-t)}]",
               f"domain.min=[{ts.num(-(t + s.spacing))}, -1.5e-3]",
