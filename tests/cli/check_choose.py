@@ -102,8 +102,8 @@ for p in table["problem"]:
     reasons = "; ".join(stale_reasons.get(p["name"], []))
     if p["physics_revision"] != revision and \
             f"measured at physics revision {p['physics_revision']}" not in reasons:
-        fail(f"{p['name']}: measured at physics revision {p['physics_revision']}, this capsph is at "
-             f"{revision}, and no staleness warning says so")
+        fail(f"{p['name']}: measured at physics revision {p['physics_revision']}, this capsph "
+             f"is at {revision}, and no staleness warning says so")
     if reasons and p["physics_revision"] == revision and "resolves to other physics" not in reasons:
         fail(f"{p['name']}: a staleness warning without a difference of the model: {reasons}")
 
@@ -112,9 +112,11 @@ for p in table["problem"]:
 with open(table_path) as f:
     text = f.read()
 table_dir = os.path.dirname(os.path.abspath(table_path))
-text = re.sub(r'^scene = "(.*)"$', lambda m: f'scene = "{os.path.normpath(os.path.join(table_dir, m.group(1)))}"',
+text = re.sub(r'^scene = "(.*)"$',
+              lambda m: f'scene = "{os.path.normpath(os.path.join(table_dir, m.group(1)))}"',
               text, flags=re.M)
-problem = next((p for p in table["problem"] if "\n[repulsive_wall]\nstrength = " in p["model"]), None)
+problem = next((p for p in table["problem"] if "\n[repulsive_wall]\nstrength = " in p["model"]),
+               None)
 if problem is None:
     fail("no [repulsive_wall] in any model of the table")
 name = problem["name"]
@@ -154,8 +156,8 @@ if r.returncode != 0 or "stale" not in r.stderr or "strength = 123.5" not in r.s
     fail("a changed wall model is not reported as stale", r)
 future = os.path.join(work, "stale_revision.toml")
 with open(future, "w") as f:
-    f.write(re.sub(r"^physics_revision = (\d+)$", lambda m: f"physics_revision = {int(m.group(1)) + 1}",
-                   text, flags=re.M))
+    f.write(re.sub(r"^physics_revision = (\d+)$",
+                   lambda m: f"physics_revision = {int(m.group(1)) + 1}", text, flags=re.M))
 r = choose(name, "--error", "50%", table_file=future)
 if r.returncode != 0 or "physics revision" not in r.stderr:
     fail("a table of another physics revision is not reported as stale", r)

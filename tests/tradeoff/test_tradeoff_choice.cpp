@@ -124,8 +124,10 @@ TEST(TradeoffChoice, TheWallModelIsTheWallTablesOfTheModel) {
   // The sessile case: the extrapolated wall with the Monaghan-Kajtar force as its guard
   // (cases/sessile_drop.toml), no interfacial viscosity.
   const std::string w = wall_model(*t.find("tube_theta_d"));
-  EXPECT_EQ(w.rfind("[boundary] model = \"extrapolated\", viscous = \"free_slip\"; ", 0), 0u) << w;
-  EXPECT_NE(w.find("; [repulsive_wall] strength = 3.0, range = 2.25e-05"), std::string::npos) << w;
+  EXPECT_EQ(w.rfind("[boundary] model = \"extrapolated\", viscous = \"free_slip\"; ", 0), 0u)
+      << w;
+  EXPECT_NE(w.find("; [repulsive_wall] strength = 3.0, range = 2.25e-05"), std::string::npos)
+      << w;
   EXPECT_EQ(w.find("[[wall]]"), std::string::npos) << w;
   EXPECT_EQ(w.find("interfacial"), std::string::npos) << w;
   EXPECT_EQ(w.find(';'), w.rfind(';')) << w;  // two tables
