@@ -9,10 +9,9 @@ writes into STUDY_OUT/figures:
   theta_vs_ca.png     dynamic angle vs Ca, with and without the interfacial force (paper Fig. 4a)
   fit_advancing.png   |cos theta_s - cos theta_d| vs Ca with the fitted power laws (Fig. 4b)
   fit_receding.png    the same for receding (Fig. 4c)
-  tube_snapshot.png   the particles of the last snapshot of one run, by kind and material
+  tube_snapshot.png   the particles of the last snapshot of one run, by kind and pressure
 """
 import csv
-import glob
 import math
 import os
 import sys
@@ -150,18 +149,18 @@ def tube_snapshot(out, runs, figures):
     discs of the lattice spacing, whole and zoomed into the left wall's contact line and its
     corner with the substrate (scripts/render_particles.py), coloured by kind and pressure."""
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import h5py
     import render_particles
+    from capsph_snapshot import read_state, snapshot_files
 
     candidates = sorted(runs, key=lambda r: (r["quasi_static"], r["direction"] != "advancing",
                                              number(r["substrate_speed"])))
     for r in candidates:
-        snaps = sorted(glob.glob(os.path.join(out, "runs", r["run"], "snapshots", "snap_*.h5")))
+        snaps = snapshot_files(os.path.join(out, "runs", r["run"]))
         if not snaps:
             continue
-        with h5py.File(snaps[-1], "r") as f:
-            x, y, kind = f["fields/x"][:], f["fields/y"][:], f["fields/kind"][:]
-            spacing = render_particles.spacing_of(f)
+        s = read_state(snaps[-1])
+        x, y, kind = s["x"], s["y"], s["kind"]
+        spacing = render_particles.spacing_of(s["parameters"])
         fluid = kind == 0
         # The left wall face is the fluid's leftmost extent; the contact line its highest point
         # there; the corner its lowest.

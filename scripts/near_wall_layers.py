@@ -20,13 +20,14 @@ Printed per wall, in units of the lattice spacing L0:
 Rows are found by sorting the distances and starting a new row at a jump of more than ROW_JUMP.
 """
 import argparse
-import glob
 import json
 import os
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from capsph_snapshot import read_state, snapshot_files  # noqa: E402
 
 ROW_JUMP = 0.3  # L0: a lattice row's spread is ~0.1 L0, neighbouring rows stand ~1 L0 apart
 ROWS = 4        # the rows reported (deeper rows blur into the bulk)
@@ -34,7 +35,7 @@ ROWS = 4        # the rows reported (deeper rows blur into the bulk)
 
 def snapshot_path(path):
     if os.path.isdir(path):
-        snaps = sorted(glob.glob(os.path.join(path, "snapshots", "snap_*.h5")))
+        snaps = snapshot_files(path)
         if not snaps:
             raise SystemExit(f"{path}: no snapshots/snap_*.h5")
         return snaps[-1]
@@ -42,12 +43,11 @@ def snapshot_path(path):
 
 
 def read_snapshot(path):
-    with h5py.File(path, "r") as f:
-        fields = {k: f["fields"][k][()] for k in ("x", "y", "kind")}
-        text = f["run/parameters"][()].decode()
-        time = float(f.attrs["time"])
+    state = read_state(path)
+    fields = {k: state[k] for k in ("x", "y", "kind")}
+    time = state["time"]
     spacing = None
-    for line in text.splitlines():
+    for line in state["parameters"].splitlines():
         if line.split("=")[0].strip() == "spacing":
             spacing = float(line.split("=")[1].split("#")[0])
     return fields, spacing, time

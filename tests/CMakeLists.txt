@@ -41,6 +41,17 @@ foreach(scene ${capsph_cases})
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_output/${case} --set time.max_steps=20)
   set_tests_properties(cli.run.${case} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 endforeach()
+# The output in ParaView itself (tests/cli/paraview_check.py), where Debian's paraview and xvfb
+# are installed (not by scripts/setup: they are large): every XDMF reader sees the vectors, the
+# fluid-only density range and the field data (about 15 s).
+find_program(CAPSPH_PVPYTHON pvpython)
+find_program(CAPSPH_XVFB_RUN xvfb-run)
+if(CAPSPH_PVPYTHON AND CAPSPH_XVFB_RUN)
+  add_test(NAME cli.paraview
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/paraview.sh $<TARGET_FILE:capsph> ${CAPSPH_PVPYTHON}
+                   ${CAPSPH_XVFB_RUN} ${CMAKE_CURRENT_BINARY_DIR}/cli_paraview)
+  set_tests_properties(cli.paraview PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1")
+endif()
 # Reliability (docs/reliability.md): SIGINT / SIGTERM at random moments, restarts equal to the
 # uninterrupted run bit for bit, refused restarts; a diverging run keeps its last good snapshot.
 add_test(NAME cli.interrupt_restart
@@ -68,12 +79,48 @@ add_test(NAME cli.study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_smoke.sh $<TARGET_FILE:capsph>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_study)
 set_tests_properties(cli.study PROPERTIES PROCESSORS 2)
+# The study over 2 MPI ranks (tests/cli/study_mpi.sh, docs/study.md): a failing rank reported
+# run by run, the study resumed, and the result equal to the single-process study bit for bit
+# (about 30 s). Without MPI in the build: the program says so, and refuses a launch of several
+# processes instead of running the study twice into one directory.
+if(CAPSPH_HAVE_MPI)
+  add_test(NAME cli.study_mpi
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_mpi.sh ${MPIEXEC_EXECUTABLE}
+                   $<TARGET_FILE:capsph> ${CMAKE_CURRENT_BINARY_DIR}/cli_study_mpi)
+  set_tests_properties(cli.study_mpi PROPERTIES PROCESSORS 2 TIMEOUT 300)
+else()
+  add_test(NAME cli.study_without_mpi
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_without_mpi.sh $<TARGET_FILE:capsph>
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_study_without_mpi)
+endif()
+# `capsph choose` against the committed measured table (data/tradeoff_table.toml,
+# tests/cli/check_choose.py): its choices are the table's cheapest per bound, an unmeetable
+# bound exits 1, the committed table is warned stale where its physics revision is not this
+# program's, a copy made fresh by a one-step run is not, stale copies of it (a changed wall model,
+# another physics revision) are (about 4 s).
+add_test(NAME cli.choose
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_choose.py
+                 $<TARGET_FILE:capsph> ${CMAKE_SOURCE_DIR}/data/tradeoff_table.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_choose)
 # Both study presets are read and planned (every run's scene with its overrides) without running.
 foreach(preset quick paper)
   add_test(NAME cli.study_preset.${preset}
            COMMAND $<TARGET_FILE:capsph> study ${CMAKE_SOURCE_DIR}/cases/study_${preset}.toml
                    --check)
 endforeach()
+# The installed CMake package as another project uses it (tests/consumer, cmake/CapsphInstall.cmake):
+# `cmake --install` into a temporary prefix, the consumer configured and built against it alone,
+# a scene run through capsph::core and compared bit for bit with the installed program's run
+# (about 5 s: the consumer is one small file). Not in the sanitizer build, whose library needs
+# the sanitizer runtime the consumer does not link.
+if(NOT CAPSPH_SANITIZE)
+  add_test(NAME consumer.install
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_test.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/consumer ${CMAKE_SOURCE_DIR}/cases/hydrostatic_tank.toml
+                   time.max_steps=20)
+  set_tests_properties(consumer.install PROPERTIES PROCESSORS 2 TIMEOUT 600
+                       ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
+endif()
 # The extremes suite (docs/extremes.md): substrate speeds 0.0002-200 mm/s, sigma x 10,
 # c at 10 and 3 V_max, a fixed dt at 1x and 2x the stable limit, a single particle, a block one
 # particle thick; each runs stably with its accuracy checked or stops with the right diagnosis,

@@ -8,8 +8,8 @@ import json
 import math
 import os
 
-import tradeoff_recommend as recommend
-from tradeoff_problems import MEASURED
+import recommend
+from problems import MEASURED
 
 CSV_COLUMNS = ["problem", "knob", "value", "label", "status", "exit_code", "measured", "unit",
                "scatter", "reference", "error_abs", "error_rel", "change_rel", "cpu_s", "wall_s", "steps", "theta_static",
@@ -119,7 +119,7 @@ def summary(problems, rows):
             err = (f"{recommend.pct(r.get('error_rel'))} ({recommend.pct(r.get('change_rel'))})"
                    if finite(r.get("measured")) else r["status"].split(" (")[0])
             if r["knob"] == "L0":
-                err = f"{r['value'] * 1e6:.3g} um: {err}"
+                err = f"{r['label'].split('=', 1)[1]}: {err}"
             cells += [err, fmt(r["cpu_s"] / d["cpu_s"], 2) if d and d["cpu_s"] > 0 else "—"]
         out.append(f"| {key} | " + " | ".join(cells) + " |")
     return out
@@ -149,7 +149,7 @@ def markdown(problems, rows, refs, meta, png_name):
                        f"{recommend.pct(r.get('change_rel'))} | {fmt(r['cpu_s'], 3) if ran(r) else '—'} | "
                        f"{fmt(ratio, 2)} | {fmt(r['wall_s'], 3) if ran(r) else '—'} | {r['status']} |")
         out.append("")
-    out += ["## Recommendations (written by bench/tradeoff_recommend.py from the numbers above)", ""]
+    out += ["## Recommendations (written by scripts/tradeoff_study/recommend.py from the numbers above)", ""]
     out += recommend.recommendations(problems, rows, lambda p: noise_of(p, rows, refs))
     out += ["", "Not applicable: " + "; ".join(f"{k}: {v}" for k, v in meta["not_applicable"].items()) + ".",
             "", f"![Pareto plot]({png_name})", ""]

@@ -39,9 +39,12 @@ def cheapest(rows, key, threshold, keep=lambda r: True):
 
 
 def is_compensation(r, d, default_spacing):
+    """Closer to the reference than the default, but by moving the answer further than the
+    default's own error (not a finer L0): close here, not shown to be converged. A setting
+    further from the reference than the default is simply worse, not a compensation."""
     refining = r["knob"] == "L0" and r["value"] < default_spacing
     return (not refining and r is not d and finite(r.get("error_abs")) and finite(d.get("error_abs"))
-            and abs(r["measured"] - d["measured"]) > d["error_abs"])
+            and r["error_abs"] < d["error_abs"] and abs(r["measured"] - d["measured"]) > d["error_abs"])
 
 
 def describe(r, d, unit):
@@ -66,11 +69,11 @@ def per_problem(p, rows, noise):
             out.append(f"  - within {100 * thr:g} % of the reference: no setting of this sweep")
             continue
         notes = []
-        if is_compensation(r, d, p.default_spacing):
+        if is_compensation(r, d, p.base.spacing):
             notes.append(f"by compensation: it moves the answer by "
                          f"{abs(r['measured'] - d['measured']):.2g} {p.unit} from the default, more than "
                          f"the default's own error")
-            honest = cheapest(mine, "error_rel", thr, lambda x: not is_compensation(x, d, p.default_spacing))
+            honest = cheapest(mine, "error_rel", thr, lambda x: not is_compensation(x, d, p.base.spacing))
             if honest:
                 notes.append("cheapest without compensation: " + describe(honest, d, p.unit))
         if finite(noise) and thr * abs(r["reference"]) < 2 * noise:

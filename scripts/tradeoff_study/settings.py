@@ -16,7 +16,6 @@ CALIBRATION_RATIO = 1.027  # measured / continuum sigma of the cases' spline at 
 # fixed shape the continuum sigma per unit strength grows as (range/L0)^4, so the liquid-solid
 # strength of a ratio r at range k L0 is r * S_LL_6 * (6/k)^4: the same scaling the program uses.
 S_LL_6 = 0.037174182178060435
-WALL_K_AT_6L0_50UM = 3.0   # m^2/s^2: docs/sessile.md section 1, at range 0.3 mm
 
 # Values tried for each knob (besides the default); L0 values are per problem.
 KNOB_VALUES = {
@@ -51,7 +50,7 @@ class Setting:
         if self.knob == "default":
             return "default"
         if self.knob == "L0":
-            return f"L0={self.value * 1e6:.3g}um"
+            return f"L0={self.value * 1e3:.3g}mm" if self.value >= 1e-3 else f"L0={self.value * 1e6:.3g}um"
         return f"{self.knob}={self.value:g}" if isinstance(self.value, float) else \
             f"{self.knob}={self.value}"
 
@@ -75,20 +74,19 @@ class Setting:
         return math.ceil(self.range_over_spacing - 1e-9)
 
 
-def setting_of(default_spacing, knob, value):
-    """The default with one knob changed ("default": nothing changed)."""
-    base = Setting("default", "", default_spacing)
+def setting_of(base, knob, value):
+    """The problem's default setting `base` with one knob changed ("default": nothing changed)."""
     if knob == "default":
         return base
     return dataclasses.replace(base, knob=knob, value=value, **{FIELD_OF_KNOB[knob]: value})
 
 
-def sweep(default_spacing, spacings):
-    """The default setting, then every knob value, one knob at a time."""
-    out = [setting_of(default_spacing, "default", "")]
-    out += [setting_of(default_spacing, "L0", L0) for L0 in spacings
-            if not math.isclose(L0, default_spacing)]
-    out += [setting_of(default_spacing, k, v) for k, values in KNOB_VALUES.items() for v in values]
+def sweep(base, spacings, knob_values=None):
+    """The default setting, then every knob value, one knob at a time (knob_values: the
+    problem's own, default KNOB_VALUES)."""
+    out = [base]
+    out += [setting_of(base, "L0", L0) for L0 in spacings if not math.isclose(L0, base.spacing)]
+    out += [setting_of(base, k, v) for k, values in (knob_values or KNOB_VALUES).items() for v in values]
     return out
 
 
@@ -117,9 +115,26 @@ def common_overrides(s, materials, liquid_solid=None):
     return o
 
 
-def wall_overrides(s):
-    """Monaghan-Kajtar wall: range pinned at 1.3 L0 (its default, the kernel's h, would move with
-    the h knob and a range of 2.5 L0 blows drops off the wall, docs/sessile.md); K scaled as
-    1/range, since it holds off the bulk pressure that balances the cohesive virial ~ sigma/range."""
-    return [f"repulsive_wall.range={num(1.3 * s.spacing)}",
-            f"repulsive_wall.strength={num(WALL_K_AT_6L0_50UM * 3e-4 / s.pair_range)}"]
+def wall_overrides(s, case):
+    """Monaghan-Kajtar wall of the case (`case`: its parsed TOML), scaled with the setting. A
+    range of 0 in the case (the kernel's h, which the h knob would move, and a range of 2.5 L0
+    blows drops off the wall, docs/sessile.md) is pinned at 1.3 L0; another keeps its ratio to
+    the case's L0. K scales as 1/pair-range from the case's (it holds off the bulk pressure that
+    balances the cohesive virial ~ sigma/range)."""
+    wall = case.get("repulsive_wall")
+    if wall is None:
+        return []
+    case_spacing = case["discretisation"]["spacing"]
+    case_range = case["pair_force"]["range"]
+    reach = 1.3 * s.spacing if wall.get("range", 0.0) == 0 else wall["range"] / case_spacing * s.spacing
+    return [f"repulsive_wall.range={num(reach)}",
+            f"repulsive_wall.strength={num(wall['strength'] * case_range / s.pair_range)}"]
+
+
+def liquid_solid_ratio(case, solid):
+    """s_ls / s_ll of the case's pair-force strengths (the liquid is material "liquid")."""
+    strength = {frozenset((e["a"], e["b"])): e.get("s") for e in case["pair_force"]["strength"]}
+    ll, ls = strength.get(frozenset(["liquid"])), strength.get(frozenset(["liquid", solid]))
+    if ll is None or ls is None:
+        raise SystemExit(f"tradeoff: the case gives no s for liquid-liquid and liquid-{solid}")
+    return ls / ll
