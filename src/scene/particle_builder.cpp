@@ -2,6 +2,7 @@
 
 #include "scene/scene_reader.hpp"
 #include "scene/scene_toml.hpp"
+#include "scene/shape_layout.hpp"
 
 #include <algorithm>
 #include <array>
@@ -22,20 +23,14 @@ std::string point(Real x, Real y) {
 }
 
 void lay_out_block(const Block& b, int source, Real L0, std::vector<LatticeSite>& sites) {
-  if (b.shape == BlockShape::rectangle) {
-    const auto xs = lattice_positions(b.min[0], b.max[0], L0);
-    const auto ys = lattice_positions(b.min[1], b.max[1], L0);
-    for (Real y : ys)
-      for (Real x : xs) sites.push_back({x, y, source});
+  if (b.shape != BlockShape::rectangle) {
+    lay_out_shape(b, source, L0, sites);
     return;
   }
-  const Real cx = b.center[0], cy = b.center[1], R = b.radius;
-  const auto xs = lattice_positions(cx - R, cx + R, L0);
-  const auto ys = lattice_positions(cy - R, cy + R, L0);
-  const Real r2 = R * R * (1 + 1e-9);
+  const auto xs = lattice_positions(b.min[0], b.max[0], L0);
+  const auto ys = lattice_positions(b.min[1], b.max[1], L0);
   for (Real y : ys)
-    for (Real x : xs)
-      if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r2) sites.push_back({x, y, source});
+    for (Real x : xs) sites.push_back({x, y, source});
 }
 
 // The lattice of one axis of a wall: outer layers (flagged) around the inner lattice.
@@ -65,8 +60,30 @@ void lay_out_wall(const Wall& w, int source, Real L0, std::vector<LatticeSite>& 
   // A site belongs to the wall when it lies in a wall column or a wall row; corner sites (in
   // both) exist only when both adjacent sides are walls, since only then both lists hold them.
   for (std::size_t j = 0; j < ys.size(); ++j)
-    for (std::size_t i = 0; i < xs.size(); ++i)
-      if (wall_x[i] || wall_y[j]) sites.push_back({xs[i], ys[j], source});
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      if (!wall_x[i] && !wall_y[j]) continue;
+      // The wall surface is the inner rectangle's boundary: its nearest point gives the depth
+      // and the normal (diagonal at corners).
+      LatticeSite s{xs[i], ys[j], source};
+      const Real px = std::fmin(std::fmax(s.x, w.min[0]), w.max[0]);
+      const Real py = std::fmin(std::fmax(s.y, w.min[1]), w.max[1]);
+      s.depth = std::hypot(px - s.x, py - s.y);
+      if (s.depth > 0) {
+        s.nx = (px - s.x) / s.depth;
+        s.ny = (py - s.y) / s.depth;
+      }
+      sites.push_back(s);
+    }
+}
+
+// " (its circle at pack.csv:7)" for a site of a circles block, "" otherwise.
+std::string circle_of(const Scene& scene, const LatticeSite& s) {
+  if (s.part < 0 || s.source >= static_cast<int>(scene.blocks.size())) return "";
+  const Block& b = scene.blocks[static_cast<std::size_t>(s.source)];
+  const CircleShape& c = b.circles.at(static_cast<std::size_t>(s.part));
+  const std::string circle = "circle " + std::to_string(s.part) + " " + point(c.center[0], c.center[1]);
+  if (b.circles_file.empty() || c.line == 0) return " (its " + circle + ")";
+  return " (its " + circle + ", " + b.circles_file + " line " + std::to_string(c.line) + ")";
 }
 
 [[noreturn]] void fail_at(const Scene& scene, int source, const std::string& what) {
@@ -201,7 +218,8 @@ void check_lattice(const Scene& scene, const std::vector<LatticeSite>& sites) {
     const LatticeSite& b = sites[partner];
     const SourceLocation other = source_location(scene, b.source);
     fail_at(scene, a.source,
-            source_name(scene, a.source) + " overlaps " + source_name(scene, b.source) +
+            source_name(scene, a.source) + circle_of(scene, a) + " overlaps " +
+                source_name(scene, b.source) + circle_of(scene, b) +
                 (other.line > 0 ? " (line " + std::to_string(other.line) + ")" : "") +
                 ": their particles at " + point(a.x, a.y) + " and " + point(b.x, b.y) + " are " +
                 detail::format_short(partner_distance) +
@@ -222,7 +240,6 @@ ParticleState<Kokkos::HostSpace> build_particles(const Scene& scene) {
     int material = 0, group = -1;
     ParticleKind kind = ParticleKind::solid;
     Vec2 velocity{0, 0};
-    Real nx = 0, ny = 0, depth = 0;
     if (s.source < nb) {
       const Block& b = scene.blocks[static_cast<std::size_t>(s.source)];
       material = b.material;
@@ -233,15 +250,6 @@ ParticleState<Kokkos::HostSpace> build_particles(const Scene& scene) {
       const Wall& w = scene.walls[static_cast<std::size_t>(s.source - nb)];
       material = w.material;
       group = w.group;
-      // The wall surface is the inner rectangle's boundary: its nearest point gives the depth
-      // and the normal (diagonal at corners).
-      const Real px = std::fmin(std::fmax(s.x, w.min[0]), w.max[0]);
-      const Real py = std::fmin(std::fmax(s.y, w.min[1]), w.max[1]);
-      depth = std::hypot(px - s.x, py - s.y);
-      if (depth > 0) {
-        nx = (px - s.x) / depth;
-        ny = (py - s.y) / depth;
-      }
     }
     const Real rho0 = scene.materials.at(static_cast<std::size_t>(material)).density;
     state.x(i) = s.x;
@@ -252,10 +260,10 @@ ParticleState<Kokkos::HostSpace> build_particles(const Scene& scene) {
     state.ay(i) = 0;
     state.rho(i) = rho0;
     state.p(i) = 0;
-    state.mass(i) = rho0 * area;
-    state.surface_nx(i) = nx;
-    state.surface_ny(i) = ny;
-    state.surface_depth(i) = depth;
+    state.mass(i) = rho0 * (s.area > 0 ? s.area : area);
+    state.surface_nx(i) = s.nx;
+    state.surface_ny(i) = s.ny;
+    state.surface_depth(i) = s.depth;
     state.material(i) = material;
     state.kind(i) = static_cast<int>(kind);
     state.group(i) = group;

@@ -6,7 +6,10 @@
 // so 0.4/0.01 gives 40), at a + s + (i + 1/2) L0, i = 0..n-1, where the leftover
 // s = ((b - a) - n L0)/2 < L0/2 centres the lattice; a rectangle of W x H that divides by L0
 // thus holds exactly (W/L0)(H/L0) particles at min + (i + 1/2) L0. A disc takes the sites of its
-// bounding square [c - R, c + R]^2 whose distance to the centre is at most R. A wall lays
+// bounding square [c - R, c + R]^2 whose distance to the centre is at most R; a polygon, the
+// sites of its bounding box inside it; circles, the sites of their bounding box inside any of
+// them. Solid discs, polygons and circles are filled by conforming layers unless they ask for
+// the lattice (shape_layout.hpp). A wall lays
 // `layers` rows at distances (k + 1/2) L0 outside the named sides of its inner rectangle, along
 // the lattice of that rectangle's sides, and fills a corner when both sides meeting there are
 // walls. Each particle has mass rho0 L0^2 (per unit depth), rho = rho0, p = 0, the block's
@@ -23,10 +26,15 @@
 
 namespace capsph {
 
-// One lattice site of the initial layout.
+// One site of the initial layout (on the lattice, or on a conforming layer of a solid shape).
 struct LatticeSite {
   Real x = 0, y = 0;
   int source = 0;  // block index, or blocks.size() + wall index
+  Real area = 0;   // rest area the particle stands for (m^2 per unit depth; 0: L0^2)
+  // Solids under a surface: the depth below it and the unit normal out of the solid at the
+  // nearest surface point (depth 0: none; the Morris no-slip extrapolation, fluid_forces.hpp).
+  Real nx = 0, ny = 0, depth = 0;
+  int part = -1;  // the circle of a circles block it belongs to (index into Block::circles)
 };
 
 // The sites of every block (in order), then of every wall. Does not validate.

@@ -33,9 +33,19 @@ struct Material {
   Real background_pressure = 0;  // added to the EOS pressure (Pa)
 };
 
-enum class BlockShape { rectangle, disc };
+// "circles": the union of a list of circles, inline or read from a CSV file (circle_file.hpp).
+enum class BlockShape { rectangle, disc, polygon, circles };
+// How a shape is filled (shape_layout.hpp): the scene's square lattice, or layers that follow
+// the surface (rings in a circle), each (k + 1/2) L0 below it, as a flat wall's rows are.
+enum class BlockFill { lattice, conforming };
 
-// A lattice-filled region of particles (spacing = the scene's spacing unless given).
+struct CircleShape {
+  Vec2 center{0, 0};
+  Real radius = 0;
+  int line = 0;  // its line in the CSV file (0: given inline)
+};
+
+// A region of particles on the lattice or on surface-conforming layers.
 struct Block {
   std::string name;
   BlockShape shape = BlockShape::rectangle;
@@ -44,6 +54,11 @@ struct Block {
   Vec2 min{0, 0}, max{0, 0};  // rectangle corners (m)
   Vec2 center{0, 0};          // disc centre (m)
   Real radius = 0;            // disc radius (m)
+  std::vector<Vec2> vertices;   // polygon, counter-clockwise (m)
+  std::vector<CircleShape> circles;  // the circles of a "circles" block (m)
+  std::string circles_file;     // the CSV file they came from, as the scene names it ("": inline)
+  BlockFill fill = BlockFill::lattice;
+  int layers = 0;               // conforming fill: the outer layers only (0: all)
   Vec2 velocity{0, 0};        // initial velocity (m/s)
   int group = -1;             // motion group (solids only; -1: fixed)
   SourceLocation where;
@@ -116,6 +131,17 @@ struct ContactAngleProbe {
   SourceLocation where;
 };
 
+// A region of the domain whose liquid is measured at every time-series row
+// (analysis/liquid_region.hpp): columns liquid_area_<name>, saturation_<name> and, with a front
+// direction, front_<name>.
+struct LiquidRegionProbe {
+  std::string name;
+  Vec2 min{0, 0}, max{0, 0};  // the box (m)
+  int front_axis = -1;        // 0: x, 1: y; -1: no front column
+  int front_sign = 1;         // +1: the liquid enters at min[axis] and advances towards +
+  SourceLocation where;
+};
+
 struct Scene {
   // Provenance
   std::string file;         // path of the scene file
@@ -167,6 +193,7 @@ struct Scene {
   RepulsiveWall repulsive_wall;
   InterfacialViscosity interfacial;
   std::vector<ContactAngleProbe> contact_angle_probes;
+  std::vector<LiquidRegionProbe> liquid_region_probes;
 
   Real smoothing_length() const { return h_over_spacing * spacing; }
 };

@@ -60,6 +60,36 @@ std::string comment(const std::string& text) {
   return out + "\n";
 }
 
+// The geometry and fill of a block; a circle file's circles are written out, so the
+// description holds what ran and reads back without the file.
+void describe_shape(std::ostream& o, const Block& b) {
+  switch (b.shape) {
+    case BlockShape::rectangle:
+      o << "min = " << vec(b.min) << "  # m\n"
+        << "max = " << vec(b.max) << "  # m\n";
+      return;
+    case BlockShape::disc:
+      o << "center = " << vec(b.center) << "  # m\n"
+        << "radius = " << number(b.radius) << "  # m\n";
+      break;
+    case BlockShape::polygon:
+      o << "vertices = [";
+      for (std::size_t i = 0; i < b.vertices.size(); ++i) o << (i ? ", " : "") << vec(b.vertices[i]);
+      o << "]  # m, counter-clockwise\n";
+      break;
+    case BlockShape::circles:
+      if (!b.circles_file.empty()) o << comment("circles read from " + b.circles_file);
+      o << "circles = [  # [x, y, r] in m\n";
+      for (const CircleShape& c : b.circles)
+        o << "  [" << number(c.center[0]) << ", " << number(c.center[1]) << ", "
+          << number(c.radius) << "],\n";
+      o << "]\n";
+      break;
+  }
+  o << "fill = " << quoted(b.fill == BlockFill::conforming ? "conforming" : "lattice") << "\n";
+  if (b.layers > 0) o << "layers = " << b.layers << "\n";
+}
+
 }  // namespace
 
 std::string describe_scene(const Scene& s) {
@@ -132,17 +162,13 @@ std::string describe_scene(const Scene& s) {
     o << "\n" << comment("motion groups: " + detail::join(names));
   }
   for (const Block& b : s.blocks) {
+    static const char* const shapes[] = {"rectangle", "disc", "polygon", "circles"};
     o << "\n[[block]]\n"
       << "name = " << quoted(b.name) << "\n"
-      << "shape = " << quoted(b.shape == BlockShape::disc ? "disc" : "rectangle") << "\n"
+      << "shape = " << quoted(shapes[static_cast<int>(b.shape)]) << "\n"
       << "kind = " << quoted(b.kind == ParticleKind::solid ? "solid" : "fluid") << "\n"
       << "material = " << quoted(material_name(b.material)) << "\n";
-    if (b.shape == BlockShape::disc)
-      o << "center = " << vec(b.center) << "  # m\n"
-        << "radius = " << number(b.radius) << "  # m\n";
-    else
-      o << "min = " << vec(b.min) << "  # m\n"
-        << "max = " << vec(b.max) << "  # m\n";
+    describe_shape(o, b);
     o << "velocity = " << vec(b.velocity) << "  # m/s\n";
     if (b.group >= 0) o << "group = " << quoted(group_name(b.group)) << "\n";
   }
@@ -191,6 +217,17 @@ std::string describe_scene(const Scene& s) {
     o << "\n[interfacial_viscosity]\n"
       << "eta = " << number(s.interfacial.eta) << "  # Pa s\n"
       << "cutoff = " << number(s.interfacial.cutoff) << "  # m\n";
+
+  for (const LiquidRegionProbe& p : s.liquid_region_probes) {
+    o << "\n[[liquid_region]]\n"
+      << "name = " << quoted(p.name) << "\n"
+      << "min = " << vec(p.min) << "  # m\n"
+      << "max = " << vec(p.max) << "  # m\n";
+    if (p.front_axis >= 0)
+      o << "front = " << quoted(std::string(p.front_sign > 0 ? "+" : "-") +
+                                (p.front_axis == 0 ? "x" : "y"))
+        << "\n";
+  }
 
   for (const Motion& m : s.motions)
     o << "\n[[motion]]\n"

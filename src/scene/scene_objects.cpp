@@ -1,5 +1,7 @@
 #include "scene/scene_objects.hpp"
 
+#include "scene/scene_shapes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -7,13 +9,6 @@
 namespace capsph::detail {
 
 namespace {
-
-std::string vec(const Vec2& v) { return "[" + format_real(v[0]) + ", " + format_real(v[1]) + "]"; }
-
-std::string box(Real x0, Real y0, Real x1, Real y1) {
-  return "[" + format_short(x0) + ", " + format_short(x1) + "] x [" + format_short(y0) + ", " +
-         format_short(y1) + "]";
-}
 
 // Names must be unique within a family (materials; blocks and walls together, since messages
 // and outputs refer to both by name).
@@ -33,17 +28,6 @@ class NameRegistry {
   std::string family_;
   std::map<std::string, std::string> lines_;
 };
-
-// Whether [x0, x1] x [y0, y1] lies in the domain (to a millionth of the spacing).
-bool inside_domain(const Scene& s, Real x0, Real y0, Real x1, Real y1) {
-  const Real tol = 1e-6 * s.spacing;
-  const Box& d = s.domain;
-  return x0 >= d.xmin - tol && y0 >= d.ymin - tol && x1 <= d.xmax + tol && y1 <= d.ymax + tol;
-}
-
-std::string domain_text(const Scene& s) {
-  return box(s.domain.xmin, s.domain.ymin, s.domain.xmax, s.domain.ymax);
-}
 
 int find_material(const Table& t, const Scene& scene) {
   const std::string name = t.string("material");
@@ -86,50 +70,18 @@ void read_materials(const Table& top, Scene& scene) {
 }
 
 void read_blocks(const Table& top, Scene& scene, NameRegistry& names) {
-  for (const Table& t : top.tables("block", "[[block]]",
-                                   {"name", "shape", "kind", "material", "min", "max", "center",
-                                    "radius", "velocity", "group"})) {
+  std::vector<std::string> keys = {"name", "shape", "kind", "material"};
+  keys.insert(keys.end(), block_shape_keys().begin(), block_shape_keys().end());
+  keys.insert(keys.end(), {"velocity", "group"});
+  for (const Table& t : top.tables("block", "[[block]]", keys)) {
     Block b;
     b.where = t.where();
     b.name = t.string("name");
     names.add(t, b.name);
-    const std::string shape = t.choice("shape", {"rectangle", "disc"}, "rectangle");
     b.kind = t.choice("kind", {"fluid", "solid"}, "fluid") == "solid" ? ParticleKind::solid
                                                                       : ParticleKind::fluid;
     b.material = find_material(t, scene);
-
-    if (shape == "rectangle") {
-      b.shape = BlockShape::rectangle;
-      for (const char* key : {"center", "radius"})
-        if (t.has(key))
-          t.fail(key,
-                 "only disc blocks (shape = \"disc\") take center and radius; a rectangle "
-                 "takes min and max");
-      b.min = t.vec2("min", "m");
-      b.max = t.vec2("max", "m");
-      if (!(b.max[0] > b.min[0]) || !(b.max[1] > b.min[1]))
-        t.fail("max", "expected max > min in both x and y, got min " + vec(b.min) + " and max " +
-                          vec(b.max));
-      if (!inside_domain(scene, b.min[0], b.min[1], b.min[0], b.min[1]))
-        t.fail("min", "block '" + b.name + "' " + box(b.min[0], b.min[1], b.max[0], b.max[1]) +
-                          " lies outside the domain " + domain_text(scene));
-      if (!inside_domain(scene, b.max[0], b.max[1], b.max[0], b.max[1]))
-        t.fail("max", "block '" + b.name + "' " + box(b.min[0], b.min[1], b.max[0], b.max[1]) +
-                          " lies outside the domain " + domain_text(scene));
-    } else {
-      b.shape = BlockShape::disc;
-      for (const char* key : {"min", "max"})
-        if (t.has(key))
-          t.fail(key,
-                 "only rectangle blocks take min and max; a disc (shape = \"disc\") takes "
-                 "center and radius");
-      b.center = t.vec2("center", "m");
-      b.radius = t.real("radius", Range::positive(), "m");
-      const Real r = b.radius;
-      if (!inside_domain(scene, b.center[0] - r, b.center[1] - r, b.center[0] + r, b.center[1] + r))
-        t.fail("center", "disc '" + b.name + "' of radius " + format_real(r) + " m centred at " +
-                             vec(b.center) + " reaches outside the domain " + domain_text(scene));
-    }
+    read_block_shape(t, scene, b);
 
     b.velocity = t.vec2("velocity", "m/s", Vec2{0, 0});
     if (b.kind == ParticleKind::solid && (b.velocity[0] != 0 || b.velocity[1] != 0))
@@ -165,7 +117,7 @@ void read_walls(const Table& top, Scene& scene, NameRegistry& names) {
       t.fail("max",
              "expected max > min in both x and y (the inner, fluid-side rectangle), got "
              "min " +
-                 vec(w.min) + " and max " + vec(w.max));
+                 vec_text(w.min) + " and max " + vec_text(w.max));
     if (t.has("layers") && t.has("thickness"))
       t.fail("thickness",
              "give either layers or thickness, not both (thickness is converted to "
@@ -201,7 +153,7 @@ void read_walls(const Table& top, Scene& scene, NameRegistry& names) {
       const bool low_side_out = !inside_domain(scene, x0, y0, x0, y0);
       t.fail(low_side_out ? "min" : "max",
              "wall '" + w.name + "' (" + std::to_string(w.layers) + " layers of " +
-                 format_real(scene.spacing) + " m) reaches " + box(x0, y0, x1, y1) +
+                 format_real(scene.spacing) + " m) reaches " + box_text(x0, y0, x1, y1) +
                  ", outside the domain " + domain_text(scene) +
                  "; enlarge the domain by layers x spacing on the walled sides");
     }

@@ -22,6 +22,17 @@ Vec2 unit_vector(const Table& t, const std::string& key) {
   return {v[0] / length, v[1] / length};
 }
 
+// A probe's name: column-safe and unique within its family.
+std::string probe_name(const Table& t, std::set<std::string>& names, const char* family) {
+  const std::string name = t.string("name");
+  if (!column_safe(name))
+    t.fail("name", "expected letters, digits and '_' only (the name is part of the time "
+                   "series' column names), got '" + name + "'");
+  if (!names.insert(name).second)
+    t.fail("name", std::string("another ") + family + " probe is already named '" + name + "'");
+  return name;
+}
+
 }  // namespace
 
 void read_contact_angle_probes(const Table& top, Scene& scene) {
@@ -32,12 +43,7 @@ void read_contact_angle_probes(const Table& top, Scene& scene) {
                   {"name", "wall_point", "wall_normal", "liquid_direction", "window"})) {
     ContactAngleProbe p;
     p.where = t.where();
-    p.name = t.string("name");
-    if (!column_safe(p.name))
-      t.fail("name", "expected letters, digits and '_' only (the name is part of the time "
-                     "series' column names), got '" + p.name + "'");
-    if (!names.insert(p.name).second)
-      t.fail("name", "another [[contact_angle]] probe is already named '" + p.name + "'");
+    p.name = probe_name(t, names, "[[contact_angle]]");
     p.wall_point = t.vec2("wall_point", "m");
     p.wall_normal = unit_vector(t, "wall_normal");
     p.liquid_direction = unit_vector(t, "liquid_direction");
@@ -56,6 +62,38 @@ void read_contact_angle_probes(const Table& top, Scene& scene) {
     p.near = window[0];
     p.far = window[1];
     scene.contact_angle_probes.push_back(p);
+  }
+}
+
+void read_liquid_region_probes(const Table& top, Scene& scene) {
+  std::set<std::string> names;
+  const Box& d = scene.domain;
+  const Real tol = 1e-6 * scene.spacing;
+  for (const Table& t :
+       top.tables("liquid_region", "[[liquid_region]]", {"name", "min", "max", "front"})) {
+    LiquidRegionProbe p;
+    p.where = t.where();
+    p.name = probe_name(t, names, "[[liquid_region]]");
+    p.min = t.vec2("min", "m");
+    p.max = t.vec2("max", "m");
+    if (!(p.max[0] > p.min[0]) || !(p.max[1] > p.min[1]))
+      t.fail("max", "expected max > min in both x and y, got min [" + format_real(p.min[0]) +
+                        ", " + format_real(p.min[1]) + "] and max [" + format_real(p.max[0]) +
+                        ", " + format_real(p.max[1]) + "]");
+    for (const char* key : {"min", "max"}) {
+      const Vec2& v = key[1] == 'i' ? p.min : p.max;
+      if (v[0] < d.xmin - tol || v[0] > d.xmax + tol || v[1] < d.ymin - tol ||
+          v[1] > d.ymax + tol)
+        t.fail(key, "the region must lie inside the domain [" + format_real(d.xmin) + ", " +
+                        format_real(d.xmax) + "] x [" + format_real(d.ymin) + ", " +
+                        format_real(d.ymax) + "]");
+    }
+    if (t.has("front")) {
+      const std::string front = t.choice("front", {"+x", "-x", "+y", "-y"}, "+y");
+      p.front_axis = front[1] == 'x' ? 0 : 1;
+      p.front_sign = front[0] == '+' ? 1 : -1;
+    }
+    scene.liquid_region_probes.push_back(p);
   }
 }
 

@@ -1,10 +1,14 @@
 #pragma once
-// Interpretation of the [[contact_angle]] probes of a scene (docs/scene_reference.md).
+// Interpretation of the [[contact_angle]] and [[liquid_region]] probes of a scene
+// (docs/scene_reference.md).
 #include "scene/scene_toml.hpp"
 
 namespace capsph::detail {
 
 // Fills scene.contact_angle_probes; needs the discretisation (for the default fit window).
 void read_contact_angle_probes(const Table& top, Scene& scene);
+
+// Fills scene.liquid_region_probes; needs the domain.
+void read_liquid_region_probes(const Table& top, Scene& scene);
 
 }  // namespace capsph::detail

@@ -9,6 +9,7 @@
 #include "scene/scene_objects.hpp"
 #include "scene/scene_overrides.hpp"
 #include "scene/scene_probes.hpp"
+#include "scene/scene_shapes.hpp"
 #include "scene/scene_toml.hpp"
 #include "scene/utf8_check.hpp"
 
@@ -172,10 +173,7 @@ void read_output(const Table& top, Scene& scene) {
 void check_particle_estimate(const Table& top, const Scene& scene) {
   const Real area = scene.spacing * scene.spacing;
   Real estimate = 0;
-  for (const Block& b : scene.blocks)
-    estimate += b.shape == BlockShape::rectangle
-                    ? (b.max[0] - b.min[0]) * (b.max[1] - b.min[1]) / area
-                    : 3.1416 * b.radius * b.radius / area;
+  for (const Block& b : scene.blocks) estimate += detail::shape_area(b) / area;
   for (const Wall& w : scene.walls)
     estimate += 2 * w.layers *
                 ((w.max[0] - w.min[0]) + (w.max[1] - w.min[1]) + 4 * w.layers * scene.spacing) /
@@ -214,7 +212,7 @@ Scene parse_scene(const std::string& text, const std::string& file,
   const Table top(ctx, &root, "", "the top level",
                   {"scene", "domain", "discretisation", "time", "physics", "output", "material",
                    "block", "wall", "motion", "pair_force", "repulsive_wall",
-                   "interfacial_viscosity", "contact_angle"});
+                   "interfacial_viscosity", "contact_angle", "liquid_region"});
   const Table info = top.table("scene", "[scene]", {"name"});
   std::string stem = std::filesystem::path(file).stem().string();
   scene.name = info.string("name", stem.empty() ? std::string("scene") : stem);
@@ -228,6 +226,7 @@ Scene parse_scene(const std::string& text, const std::string& file,
   detail::read_objects(top, scene);
   detail::read_capillary(top, scene);
   detail::read_contact_angle_probes(top, scene);
+  detail::read_liquid_region_probes(top, scene);
   read_pressure_clamp(top, scene);
   check_particle_estimate(top, scene);
   detail::check_precision_resolves_motions(scene);

@@ -2,6 +2,7 @@
 
 #include "analysis/contact_angle.hpp"
 #include "output/time_series_writer.hpp"
+#include "solver/liquid_region_series.hpp"
 
 namespace capsph {
 
@@ -10,6 +11,8 @@ std::vector<std::string> series_columns(const Scene& scene) {
   for (const auto& p : scene.contact_angle_probes)
     for (const char* prefix : {"theta_", "contact_x_", "contact_y_", "fit_points_"})
       columns.push_back(prefix + p.name);
+  const std::vector<std::string> regions = liquid_region_columns(scene);
+  columns.insert(columns.end(), regions.begin(), regions.end());
   return columns;
 }
 

@@ -14,7 +14,8 @@ namespace capsph {
 // The time series' columns for this scene: TimeSeriesWriter::standard_columns(), then for each
 // probe P: theta_P (degrees, through the liquid), contact_x_P, contact_y_P (m, where the fitted
 // interface meets the wall) and fit_points_P (interface points in the fit; 0: not measurable in
-// this row, and the other three are 0 too).
+// this row, and the other three are 0 too), then the [[liquid_region]] columns
+// (liquid_region_series.hpp).
 std::vector<std::string> series_columns(const Scene& scene);
 
 class ContactAngleSeries {

@@ -8,6 +8,7 @@
 #include "scene/scene_description.hpp"
 #include "solver/checkpoint.hpp"
 #include "solver/contact_angle_series.hpp"
+#include "solver/liquid_region_series.hpp"
 #include "solver/diagnostics.hpp"
 #include "solver/progress.hpp"
 #include "solver/start_from.hpp"
@@ -174,6 +175,7 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
   ProgressReporter progress(scene.end_time, log, options.log_is_terminal);
 
   const ContactAngleSeries angles(scene);
+  const LiquidRegionSeries regions(scene);
   Cadence snap{scene.snapshot_interval, done.next_snapshot}, row{scene.series_interval, done.next_row};
   if (scene.snapshot_interval <= 0) snap.interval = 1e300;  // first and last only
   Cadence checkpoint{options.checkpoint_interval, done.next_checkpoint};
@@ -191,6 +193,7 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
                                  d.momentum_x,   d.momentum_y,
                                  d.max_density_deviation};
       angles.append(host, values);
+      regions.append(host, values);
       series.add_row(values);
       done.series_rows.insert(done.series_rows.end(), values.begin(), values.end());
       row.advance(sim->time());
