@@ -59,6 +59,7 @@ struct Block {
   std::string circles_file;     // the CSV file they came from, as the scene names it ("": inline)
   BlockFill fill = BlockFill::lattice;
   int layers = 0;               // conforming fill: the outer layers only (0: all)
+  bool around_solids = false;   // fluid: leave out sites within L0 of a solid particle
   Vec2 velocity{0, 0};        // initial velocity (m/s)
   int group = -1;             // motion group (solids only; -1: fixed)
   SourceLocation where;

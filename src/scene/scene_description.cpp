@@ -67,7 +67,7 @@ void describe_shape(std::ostream& o, const Block& b) {
     case BlockShape::rectangle:
       o << "min = " << vec(b.min) << "  # m\n"
         << "max = " << vec(b.max) << "  # m\n";
-      return;
+      break;
     case BlockShape::disc:
       o << "center = " << vec(b.center) << "  # m\n"
         << "radius = " << number(b.radius) << "  # m\n";
@@ -86,8 +86,11 @@ void describe_shape(std::ostream& o, const Block& b) {
       o << "]\n";
       break;
   }
-  o << "fill = " << quoted(b.fill == BlockFill::conforming ? "conforming" : "lattice") << "\n";
+  // A rectangle's lattice fill is implied (and today's descriptions stay as they were).
+  if (b.shape != BlockShape::rectangle || b.fill == BlockFill::conforming)
+    o << "fill = " << quoted(b.fill == BlockFill::conforming ? "conforming" : "lattice") << "\n";
   if (b.layers > 0) o << "layers = " << b.layers << "\n";
+  if (b.around_solids) o << "around_solids = true\n";
 }
 
 }  // namespace

@@ -181,16 +181,19 @@ void read_circles(const Table& t, const Scene& scene, Block& b) {
 
 void read_fill(const Table& t, Block& b) {
   const bool solid = b.kind == ParticleKind::solid;
-  const bool curved = b.shape != BlockShape::rectangle;
+  // Rectangles keep the lattice unless they ask (the same sites when their sides divide by L0,
+  // but with depths and normals); other solid shapes conform by default.
+  const bool rectangle = b.shape == BlockShape::rectangle;
   const std::string fill =
-      t.choice("fill", {"conforming", "lattice"}, solid && curved ? "conforming" : "lattice");
+      t.choice("fill", {"conforming", "lattice"}, solid && !rectangle ? "conforming" : "lattice");
   if (fill == "conforming" && !solid)
     t.fail("fill", "a fluid block is laid on the lattice (fill = \"lattice\"); conforming "
                    "layers are for solid shapes");
-  if (fill == "conforming" && !curved)
-    t.fail("fill", "a rectangle is laid on the lattice, whose rows already follow its sides; "
-                   "fill = \"conforming\" is for discs, polygons and circles");
   b.fill = fill == "conforming" ? BlockFill::conforming : BlockFill::lattice;
+  b.around_solids = t.boolean("around_solids", false);
+  if (b.around_solids && solid)
+    t.fail("around_solids", "only a fluid block is laid around the solids (it leaves out its "
+                            "sites within one spacing of a solid particle)");
   if (t.has("layers")) {
     if (b.fill != BlockFill::conforming)
       t.fail("layers", "layers (a hollow solid of the outer layers only) needs fill = "
@@ -203,7 +206,8 @@ void read_fill(const Table& t, Block& b) {
 
 const std::vector<std::string>& block_shape_keys() {
   static const std::vector<std::string> keys = {"min",     "max",  "center", "radius", "vertices",
-                                                "circles", "file", "fill",   "layers"};
+                                                "circles", "file", "fill",   "layers",
+                                                "around_solids"};
   return keys;
 }
 

@@ -326,6 +326,11 @@ void lay_out_polygon_lattice(const std::vector<Vec2>& v, bool solid, Real L0, in
 void lay_out_shape(const Block& b, int source, Real L0, std::vector<LatticeSite>& sites) {
   const bool solid = b.kind == ParticleKind::solid;
   const bool conforming = b.fill == BlockFill::conforming;
+  if (b.shape == BlockShape::rectangle) {  // conforming: as the polygon of its corners
+    const std::vector<Vec2> corners = {b.min, {b.max[0], b.min[1]}, b.max, {b.min[0], b.max[1]}};
+    lay_out_polygon_conforming(corners, L0, b.layers, source, sites);
+    return;
+  }
   if (b.shape == BlockShape::polygon) {
     if (conforming)
       lay_out_polygon_conforming(b.vertices, L0, b.layers, source, sites);

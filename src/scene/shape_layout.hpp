@@ -5,7 +5,8 @@
 // - lattice: the scene's square lattice on the shape's bounding box (lattice_positions), the
 //   sites inside the shape. The fluid always takes it; it is what rectangles, walls and today's
 //   scenes use, so a lattice solid meets a lattice fluid without gaps or overlaps.
-// - conforming (the default for solid discs, polygons and circles): layers that follow the
+// - conforming (the default for solid discs, polygons and circles, asked for by a rectangle
+//   with fill = "conforming"): layers that follow the
 //   surface, layer k at depth (k + 1/2) L0 with sites about L0 apart along it, so every solid
 //   shape presents the fluid the same wall as a flat [[wall]]: a first row L0/2 under a smooth
 //   surface, rows L0 apart. A lattice disc is a staircase instead: its outer sites lie 0 to
@@ -28,7 +29,8 @@
 
 namespace capsph {
 
-// Appends the sites of a disc, polygon or circles block (not of a rectangle).
+// Appends the sites of a disc, polygon or circles block, or of a rectangle with conforming fill
+// (as the polygon of its corners).
 void lay_out_shape(const Block& block, int source, Real spacing, std::vector<LatticeSite>& sites);
 
 }  // namespace capsph

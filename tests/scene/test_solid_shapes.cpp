@@ -113,6 +113,7 @@ TEST(SolidShapes, ConformingDiscIsRingsUnderItsSurface) {
     const double core = radius - rings * L0;
     if (rings == 0 || core >= 0.3 * L0) ++expected;
     EXPECT_EQ(s.size(), expected);
+    if (radius == 0.054) EXPECT_EQ(s.size(), 93u);  // the worked example of the scene reference
     // The rest areas add up to the disc (the core's area goes to the centre or the last ring).
     EXPECT_NEAR(total_area(s), pi * radius * radius, 1e-12 * radius * radius);
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -279,6 +280,51 @@ TEST(SolidShapes, HollowLayersAndLatticeDiscs) {
   EXPECT_EQ(lattice.size(), 316u);
   for (std::size_t i = 0; i < lattice.size(); ++i)
     EXPECT_NEAR(lattice.depth[i], 0.1 - std::hypot(lattice.x[i], lattice.y[i]), 1e-12);
+}
+
+TEST(SolidShapes, FluidLaidAroundSolids) {
+  // A liquid block over a grain and a plate at a periodic seam: the sites within L0 of a solid
+  // are left out (brute force over the block's lattice, minimum image), the rest kept. The
+  // lattice plate's neighbours are exactly L0 away, so they stay.
+  const std::string text =
+      "[domain]\nmin = [0, -0.1]\nmax = [0.5, 0.4]\nperiodic_x = true\n[discretisation]\n"
+      "spacing = 0.01\n[time]\nend = 1\n"
+      "[[material]]\nname = \"water\"\ndensity = 1000\nsound_speed = 10\n"
+      "[[block]]\nname = \"liquid\"\nmaterial = \"water\"\nmin = [0, 0]\nmax = [0.5, 0.3]\n"
+      "around_solids = true\n"
+      "[[block]]\nname = \"grain\"\nkind = \"solid\"\nmaterial = \"water\"\nshape = \"disc\"\n"
+      "center = [0.2, 0.15]\nradius = 0.0634\n"
+      "[[block]]\nname = \"plate\"\nkind = \"solid\"\nmaterial = \"water\"\n"
+      "min = [0.47, 0.1]\nmax = [0.5, 0.2]\n";
+  const Scene scene = parse_scene(text, "a.toml");
+  const auto p = build_particles(scene);
+  std::vector<std::size_t> solids;
+  std::size_t fluid = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind(i) == static_cast<int>(ParticleKind::fluid)) {
+      ++fluid;
+    } else {
+      solids.push_back(i);
+    }
+  }
+  auto near_solid = [&](double x, double y) {
+    for (const std::size_t j : solids) {
+      double dx = x - p.x(j);
+      dx -= 0.5 * std::round(dx / 0.5);  // the period
+      if (std::hypot(dx, y - p.y(j)) < L0 * (1 - 1e-6)) return true;
+    }
+    return false;
+  };
+  std::size_t expected = 0;
+  for (const double y : lattice_positions(0, 0.3, L0))
+    for (const double x : lattice_positions(0, 0.5, L0)) expected += !near_solid(x, y);
+  EXPECT_EQ(fluid, expected);
+  // The lattice block minus the plate's 30 sites and the disc with its one-spacing fringe.
+  EXPECT_LT(fluid, 50u * 30u - 30u - 120u);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind(i) == static_cast<int>(ParticleKind::fluid)) {
+      EXPECT_FALSE(near_solid(p.x(i), p.y(i)));
+    }
 }
 
 TEST(SolidShapes, CircleFileIsReadAndDescribedInline) {
