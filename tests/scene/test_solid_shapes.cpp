@@ -113,7 +113,9 @@ TEST(SolidShapes, ConformingDiscIsRingsUnderItsSurface) {
     const double core = radius - rings * L0;
     if (rings == 0 || core >= 0.3 * L0) ++expected;
     EXPECT_EQ(s.size(), expected);
-    if (radius == 0.054) EXPECT_EQ(s.size(), 93u);  // the worked example of the scene reference
+    if (radius == 0.054) {
+      EXPECT_EQ(s.size(), 93u);  // the worked example of the scene reference
+    }
     // The rest areas add up to the disc (the core's area goes to the centre or the last ring).
     EXPECT_NEAR(total_area(s), pi * radius * radius, 1e-12 * radius * radius);
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -349,9 +351,9 @@ TEST(SolidShapes, CircleFileIsReadAndDescribedInline) {
   // The description writes the circles out: it reads back without the file, to the same
   // parameters (comments aside: the file's name) and the same sites.
   const Scene again = parse_scene(describe_scene(s), "elsewhere/run.toml");
-  auto without_comments = [](const std::string& text) {
+  auto without_comments = [](const std::string& description) {
     std::string out, line;
-    std::istringstream in(text);
+    std::istringstream in(description);
     while (std::getline(in, line))
       if (line.rfind("#", 0) != 0) out += line + "\n";
     return out;
