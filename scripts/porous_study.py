@@ -1,0 +1,325 @@
+#!/usr/bin/python3
+"""Runs and analyses the capillary cases of docs/porous.md: Jurin rise, Lucas-Washburn imbibition
+and the grain pack, for each wall option.
+
+    /usr/bin/python3 scripts/porous_study.py jurin    [--walls mk,dbc] [--out output/porous]
+    /usr/bin/python3 scripts/porous_study.py washburn [--walls mk,mk_eta,dbc]
+    /usr/bin/python3 scripts/porous_study.py pack     [--walls mk]
+        [--jobs 2] [--capsph build/capsph] [--analyse-only]
+
+Each variant runs once (`capsph run`, one OpenMP thread, `nice`, `--jobs` at a time) into
+OUT/<case>/<variant>; a variant whose run.toml exists is not run again. The tables (CSV and
+Markdown) and figures go to OUT/<case>/. A wall option is an entry of WALLS below: the overrides
+that select it and the liquid-solid strength ratios its sessile calibration gives for 65 and
+120 degrees, with the angles measured at those ratios. A new wall treatment is one more entry.
+"""
+import argparse
+import io
+import math
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+S_LL = 3.72e-2  # N/m, the cases' liquid-liquid strength
+SIGMA = 0.073   # N/m it gives (docs/capillary.md: 0.0733 +- 0.0005 measured)
+RHO = 1000.0
+L0 = 5e-5
+
+# Wall options: overrides, and {angle: (s_ls/s_ll, calibrated advancing angle in degrees)} from
+# sessile drops (capsph calibrate --contact-angle for Monaghan-Kajtar, docs/sessile.md; the
+# dynamic-boundary angles from cases/sessile_drop.toml runs, docs/porous.md).
+WALLS = {
+    "mk": {"label": "Monaghan-Kajtar", "set": ["repulsive_wall.enabled=true"],
+           "angles": {65: (0.784, 65.0), 120: (0.265, 120.0)}},
+    "mk_eta": {"label": "Monaghan-Kajtar + eta* 0.002 Pa s",
+               "set": ["repulsive_wall.enabled=true", "interfacial_viscosity.eta=0.002",
+                       "interfacial_viscosity.cutoff=1e-4"],
+               "angles": {65: (0.784, 65.0), 120: (0.265, 120.0)}},
+    "dbc": {"label": "dynamic boundary, Morris no-slip", "set": ["repulsive_wall.enabled=false"],
+            "angles": {65: (0.697, 65.7), 120: (0.233, 119.6)}},
+}
+
+
+def series(path):
+    """The columns of a series.csv (comment lines skipped)."""
+    with open(path) as f:
+        lines = [line for line in f if not line.startswith("#")]
+    names = lines[0].strip().split(",")
+    data = np.loadtxt(io.StringIO("".join(lines[1:])), delimiter=",", ndmin=2)
+    return {n: data[:, k] for k, n in enumerate(names)}
+
+
+def run_record(run_dir):
+    """steps, particles and wall_time of a finished run (run.toml's [summary] lines)."""
+    out = {}
+    with open(os.path.join(run_dir, "run.toml")) as f:
+        for line in f:
+            for key in ("steps", "particles", "wall_time"):
+                if line.startswith(key + " ="):
+                    out[key] = float(line.split("=")[1])
+    return out
+
+
+def slot_overrides(w):
+    """Moves the right plate and the slot probes to width w (m); the left plate stays at x = 0."""
+    return [f"block.wet_right.min[0]={w!r}", f"block.wet_right.max[0]={w + 3e-4!r}",
+            f"block.dry_right.min[0]={w + 3e-4!r}", f"block.dry_right.max[0]={w + 6e-4!r}",
+            f"liquid_region.slot.max[0]={w!r}", f"liquid_region.slot_band.max[0]={w!r}",
+            f"contact_angle.right.wall_point[0]={w!r}"]
+
+
+def strength_override(wall, angle, material_index=1):
+    ratio = WALLS[wall]["angles"][angle][0]
+    return [f"pair_force.strength[{material_index}].s={ratio * S_LL!r}"]
+
+
+def run_all(variants, capsph, jobs):
+    def one(v):
+        name, scene, out, sets = v
+        if os.path.exists(os.path.join(out, "run.toml")):
+            return name, 0
+        cmd = ["nice", "-n", "15", capsph, "run", scene, "--out", out, "--quiet"]
+        for s in sets:
+            cmd += ["--set", s]
+        env = dict(os.environ, OMP_NUM_THREADS="1")
+        print("running", name, flush=True)
+        return name, subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL).returncode
+
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        for name, rc in pool.map(one, variants):
+            if rc != 0:
+                print(f"{name}: capsph exited {rc}", file=sys.stderr)
+
+
+def mean_over(t, x, t0, t1):
+    m = (t >= t0) & (t <= t1)
+    return float(np.mean(x[m]))
+
+
+def slope_over(t, x, t0, t1):
+    m = (t >= t0) & (t <= t1)
+    return float(np.polyfit(t[m], x[m], 1)[0])
+
+
+# ---- Jurin --------------------------------------------------------------------------------
+
+
+def jurin_rise(s):
+    """Rise of the slot's mean level over the reservoir's (m) at every row. Both probes start at
+    the same height y_lo and count rest areas (mass / rho0), so front_slot - front_reservoir is
+    the mass the walls hold above the reservoir's level over rho0 w: the pressure at y_lo,
+    rho0 g (front_reservoir - y_lo), acts on the slot's width w, and the column's force balance
+    gives front_slot - front_reservoir = 2 sigma cos(theta) / (rho0 g w) (docs/porous.md)."""
+    return s["front_slot"] - s["front_reservoir"]
+
+
+def settled_value(t, x, t0, t1):
+    """x(t) on [t0, t1] fitted by a + b exp(-t / tau) (an overdamped approach to rest): returns
+    (a, tau, rms residual); tau by a scan, a and b by linear least squares."""
+    m = (t >= t0) & (t <= t1)
+    tt, xx = t[m] - t0, x[m]
+    best = None
+    for tau in np.geomspace(2e-4, 0.2, 400):
+        basis = np.vstack([np.ones_like(tt), np.exp(-tt / tau)]).T
+        coef, *_ = np.linalg.lstsq(basis, xx, rcond=None)
+        rms = float(np.sqrt(np.mean((basis @ coef - xx) ** 2)))
+        if best is None or rms < best[2]:
+            best = (float(coef[0]), float(tau), rms)
+    return best
+
+
+def jurin(args):
+    root = os.path.join(args.out, "jurin")
+    variants = []
+    for wall in args.walls:
+        for angle in (65, 120):
+            for w in (6e-4, 1.2e-3):
+                sets = WALLS[wall]["set"] + strength_override(wall, angle) + slot_overrides(w)
+                if angle == 120:
+                    sets.append("block.liquid.max[1]=1.8e-3")  # room for the depression
+                name = f"{wall}_{angle}_w{round(w / L0)}"
+                variants.append((name, "cases/jurin_slot.toml", os.path.join(root, name), sets))
+    if not args.analyse_only:
+        run_all(variants, args.capsph, args.jobs)
+    rows = []
+    curves = []
+    for name, _, out, _ in variants:
+        wall, angle, wtag = name.rsplit("_", 2)
+        angle, w = int(angle), int(wtag[1:]) * L0
+        if not os.path.exists(os.path.join(out, "run.toml")):
+            continue
+        s = series(os.path.join(out, "series.csv"))
+        t = s["time"]
+        rise = jurin_rise(s)
+        end = t[-1]
+        h_end = mean_over(t, rise, end - 2e-3, end)
+        h_inf, tau, rms = settled_value(t, rise, 0.25 * end, end)
+        g = 100.0
+        theta_cal = WALLS[wall]["angles"][angle][1]
+        h_cal = 2 * SIGMA * math.cos(math.radians(theta_cal)) / (RHO * g * w)
+        # The angle the column's weight implies: cos = rho g w h / (2 sigma).
+        theta_eff = math.degrees(math.acos(max(-1, min(1, RHO * g * w * h_inf / (2 * SIGMA)))))
+        theta = 0.5 * (mean_over(t, s["theta_left"], end - 2e-3, end) +
+                       mean_over(t, s["theta_right"], end - 2e-3, end))
+        # The liquid's mass-width in the slot (w_eff / w > 1: denser rows along the walls).
+        w_eff = mean_over(t, s["liquid_area_slot_band"], end - 2e-3, end) / 2e-4
+        rec = run_record(out)
+        rows.append(dict(wall=wall, angle=angle, w_L0=round(w / L0), h_jurin_mm=1e3 * h_cal,
+                         h_end_mm=1e3 * h_end, h_settled_mm=1e3 * h_inf, tau_ms=1e3 * tau,
+                         error_pct=100 * (h_inf / h_cal - 1), theta_cal=theta_cal,
+                         theta_from_weight=theta_eff, theta_slot=theta, w_eff_over_w=w_eff / w,
+                         particles=int(rec["particles"]), steps=int(rec["steps"]),
+                         wall_s=rec["wall_time"]))
+        curves.append((name, t, rise / h_cal))
+    write_table(rows, root, "jurin")
+    plot_curves(curves, os.path.join(root, "jurin_rise.png"), "t (ms)", "rise / Jurin (calibrated theta)")
+
+
+# ---- Lucas-Washburn -----------------------------------------------------------------------
+
+
+def washburn(args):
+    root = os.path.join(args.out, "washburn")
+    w = 6e-4
+    variants = []
+    for wall in args.walls:
+        sets = WALLS[wall]["set"] + strength_override(wall, 65)
+        variants.append((wall, "cases/washburn_slot.toml", os.path.join(root, wall), sets))
+    if not args.analyse_only:
+        run_all(variants, args.capsph, args.jobs)
+    rows, curves = [], []
+    mu = 0.1
+    for wall, _, out, _ in variants:
+        if not os.path.exists(os.path.join(out, "run.toml")):
+            continue
+        s = series(os.path.join(out, "series.csv"))
+        t = s["time"]
+        w_eff = s["liquid_area_slot_band"] / 2e-4
+        length = s["liquid_area_slot"] / w_eff  # the column from the plates' lower end
+        # The fit window: after the start-up (2 ms) until the front is 8 L0 below the plates' top
+        # (washburn_slot.toml: 2 mm of plate above their lower end).
+        top = 2.0e-3 - 8 * L0
+        t1 = t[np.argmax(length > top)] if np.any(length > top) else t[-1]
+        t0 = 2e-3
+        m = (t >= t0) & (t <= t1)
+        slope, intercept = np.polyfit(t[m], length[m] ** 2, 1)
+        # With a constant entrance resistance, equivalent to a length l_e of the slot added to
+        # the column: l^2 + 2 l_e l = S t + c (linear in S, c and l_e).
+        basis = np.vstack([t[m], np.ones(m.sum()), -2 * length[m]]).T
+        (slope_e, _, l_e), *_ = np.linalg.lstsq(basis, length[m] ** 2, rcond=None)
+        theta_cal = WALLS[wall]["angles"][65][1]
+        theta = 0.5 * (s["theta_left"][m].mean() + s["theta_right"][m].mean())
+        law = SIGMA * w * math.cos(math.radians(theta_cal)) / (3 * mu)
+        law_measured = SIGMA * w * math.cos(math.radians(theta)) / (3 * mu)
+        residual = length[m] ** 2 - (slope * t[m] + intercept)
+        rec = run_record(out)
+        rows.append(dict(wall=wall, slope_mm2_per_s=1e6 * slope, law_mm2_per_s=1e6 * law,
+                         ratio=slope / law, theta_slot=theta, ratio_with_theta_slot=slope / law_measured,
+                         slope_with_entrance_mm2_per_s=1e6 * slope_e, entrance_L0=l_e / L0,
+                         ratio_with_entrance=slope_e / law,
+                         window_ms=f"{1e3 * t0:.1f}-{1e3 * t1:.1f}",
+                         l_mm=f"{1e3 * length[m][0]:.3f}-{1e3 * length[m][-1]:.3f}",
+                         fit_rms_pct=100 * float(np.sqrt(np.mean(residual**2))) / float(np.mean(length[m] ** 2)),
+                         particles=int(rec["particles"]), steps=int(rec["steps"]), wall_s=rec["wall_time"]))
+        curves.append((wall, t, (length**2 - length[0] ** 2) / law))
+    write_table(rows, root, "washburn")
+    plot_curves(curves, os.path.join(root, "washburn_l2.png"), "t (ms)",
+                "(l^2 - l0^2) / (sigma w cos theta_cal / 3 mu)  (s)", diagonal=True)
+
+
+# ---- Grain pack ---------------------------------------------------------------------------
+
+
+def pack(args):
+    root = os.path.join(args.out, "pack")
+    variants = []
+    for wall in args.walls:
+        sets = WALLS[wall]["set"] + strength_override(wall, 65)
+        variants.append((wall, "cases/grain_pack.toml", os.path.join(root, wall), sets))
+    if not args.analyse_only:
+        run_all(variants, args.capsph, args.jobs)
+    rows, curves = [], []
+    for wall, _, out, _ in variants:
+        if not os.path.exists(os.path.join(out, "run.toml")):
+            continue
+        s = series(os.path.join(out, "series.csv"))
+        t = s["time"]
+        sat = s["saturation_pack"]
+        rec = run_record(out)
+        times = {f"S_at_{ms}ms": float(np.interp(ms * 1e-3, t, sat)) for ms in (5, 10, 15, 20, 25)}
+        rows.append(dict(wall=wall, **times, particles=int(rec["particles"]),
+                         steps=int(rec["steps"]), wall_s=rec["wall_time"]))
+        curves.append((wall, t, sat))
+    write_table(rows, root, "pack")
+    plot_curves(curves, os.path.join(root, "pack_saturation.png"), "t (ms)",
+                "saturation of the pack (liquid / pore area)")
+
+
+# ---- Output -------------------------------------------------------------------------------
+
+
+def write_table(rows, root, name):
+    if not rows:
+        print(f"{name}: no finished runs under {root}")
+        return
+    keys = list(rows[0].keys())
+    fmt = lambda v: f"{v:.4g}" if isinstance(v, float) else str(v)  # noqa: E731
+    with open(os.path.join(root, name + ".csv"), "w") as f:
+        f.write(",".join(keys) + "\n")
+        for r in rows:
+            f.write(",".join(fmt(r[k]) for k in keys) + "\n")
+    md = "| " + " | ".join(keys) + " |\n|" + "---|" * len(keys) + "\n"
+    md += "".join("| " + " | ".join(fmt(r[k]) for k in keys) + " |\n" for r in rows)
+    with open(os.path.join(root, name + ".md"), "w") as f:
+        f.write(md)
+    print(md)
+
+
+def plot_curves(curves, path, xlabel, ylabel, diagonal=False):
+    if not curves:
+        return
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for name, t, y in curves:
+        ax.plot(1e3 * t, y, label=name)
+    if diagonal:
+        tmax = max(t[-1] for _, t, _ in curves)
+        ax.plot([0, 1e3 * tmax], [0, tmax], "k--", lw=1, label="Lucas-Washburn")
+    else:
+        ax.axhline(1.0, color="k", lw=0.8, ls="--")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    print("wrote", path)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("case", choices=["jurin", "washburn", "pack"])
+    ap.add_argument("--walls", default=None, help="comma-separated keys of WALLS")
+    ap.add_argument("--out", default="output/porous")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--capsph", default="build/capsph")
+    ap.add_argument("--analyse-only", action="store_true")
+    args = ap.parse_args()
+    default = {"jurin": "mk,dbc", "washburn": "mk,mk_eta,dbc", "pack": "mk"}[args.case]
+    args.walls = (args.walls or default).split(",")
+    for wall in args.walls:
+        if wall not in WALLS:
+            raise SystemExit(f"unknown wall option '{wall}'; WALLS has {', '.join(WALLS)}")
+    os.makedirs(os.path.join(args.out, args.case), exist_ok=True)
+    {"jurin": jurin, "washburn": washburn, "pack": pack}[args.case](args)
+
+
+if __name__ == "__main__":
+    main()
