@@ -181,15 +181,19 @@ def jurin(args):
 # ---- Lucas-Washburn -----------------------------------------------------------------------
 
 
-def washburn(args):
-    root = os.path.join(args.out, "washburn")
-    w = 6e-4
-    variants = []
-    for wall in args.walls:
-        sets = WALLS[wall]["set"] + strength_override(wall, 65)
-        variants.append((wall, "cases/washburn_slot.toml", os.path.join(root, wall), sets))
+def run_per_wall(args, case, scene):
+    """One run of `scene` per wall option at 65 degrees: (root, variants)."""
+    root = os.path.join(args.out, case)
+    variants = [(wall, scene, os.path.join(root, wall), WALLS[wall]["set"] + strength_override(wall, 65))
+                for wall in args.walls]
     if not args.analyse_only:
         run_all(variants, args.capsph, args.jobs)
+    return root, variants
+
+
+def washburn(args):
+    root, variants = run_per_wall(args, "washburn", "cases/washburn_slot.toml")
+    w = 6e-4
     rows, curves = [], []
     mu = 0.1
     for wall, _, out, _ in variants:
@@ -215,11 +219,15 @@ def washburn(args):
         law = SIGMA * w * math.cos(math.radians(theta_cal)) / (3 * mu)
         law_measured = SIGMA * w * math.cos(math.radians(theta)) / (3 * mu)
         residual = length[m] ** 2 - (slope * t[m] + intercept)
+        # What is left for the walls: the slope with the entrance and the measured angle over
+        # the law is 1 + 6 b / w for a slip length b on both plates.
+        slip = (slope_e / law_measured - 1) * w / 6
         rec = run_record(out)
         rows.append(dict(wall=wall, slope_mm2_per_s=1e6 * slope, law_mm2_per_s=1e6 * law,
                          ratio=slope / law, theta_slot=theta, ratio_with_theta_slot=slope / law_measured,
                          slope_with_entrance_mm2_per_s=1e6 * slope_e, entrance_L0=l_e / L0,
-                         ratio_with_entrance=slope_e / law,
+                         ratio_with_entrance_and_theta_slot=slope_e / law_measured,
+                         slip_length_L0=slip / L0,
                          window_ms=f"{1e3 * t0:.1f}-{1e3 * t1:.1f}",
                          l_mm=f"{1e3 * length[m][0]:.3f}-{1e3 * length[m][-1]:.3f}",
                          fit_rms_pct=100 * float(np.sqrt(np.mean(residual**2))) / float(np.mean(length[m] ** 2)),
@@ -234,13 +242,7 @@ def washburn(args):
 
 
 def pack(args):
-    root = os.path.join(args.out, "pack")
-    variants = []
-    for wall in args.walls:
-        sets = WALLS[wall]["set"] + strength_override(wall, 65)
-        variants.append((wall, "cases/grain_pack.toml", os.path.join(root, wall), sets))
-    if not args.analyse_only:
-        run_all(variants, args.capsph, args.jobs)
+    root, variants = run_per_wall(args, "pack", "cases/grain_pack.toml")
     rows, curves = [], []
     for wall, _, out, _ in variants:
         if not os.path.exists(os.path.join(out, "run.toml")):

@@ -118,7 +118,8 @@ std::vector<CircleShape> read_circle_file(const std::string& path, const std::st
   if (!in) {
     const int err = errno;
     fail(shown_name, 0,
-         std::string("cannot open the circle file") + (err ? std::string(": ") + std::strerror(err) : ""));
+         std::string("cannot open the circle file") +
+             (err ? std::string(": ") + std::strerror(err) : ""));
   }
   std::ostringstream text;
   text << in.rdbuf();

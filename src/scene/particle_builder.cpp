@@ -2,13 +2,13 @@
 
 #include "scene/scene_reader.hpp"
 #include "scene/scene_toml.hpp"
+#include "scene/around_solids.hpp"
 #include "scene/shape_layout.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <tuple>
 
 namespace capsph {
@@ -77,64 +77,15 @@ void lay_out_wall(const Wall& w, int source, Real L0, std::vector<LatticeSite>& 
     }
 }
 
-// " (its circle at pack.csv:7)" for a site of a circles block, "" otherwise.
+// " (its circle 3 (x, y), pack.csv line 7)" for a site of a circles block, "" otherwise.
 std::string circle_of(const Scene& scene, const LatticeSite& s) {
   if (s.part < 0 || s.source >= static_cast<int>(scene.blocks.size())) return "";
   const Block& b = scene.blocks[static_cast<std::size_t>(s.source)];
   const CircleShape& c = b.circles.at(static_cast<std::size_t>(s.part));
-  const std::string circle = "circle " + std::to_string(s.part) + " " + point(c.center[0], c.center[1]);
+  const std::string circle =
+      "circle " + std::to_string(s.part) + " " + point(c.center[0], c.center[1]);
   if (b.circles_file.empty() || c.line == 0) return " (its " + circle + ")";
   return " (its " + circle + ", " + b.circles_file + " line " + std::to_string(c.line) + ")";
-}
-
-// Fluid blocks with around_solids = true lose their sites closer than L0 to a solid site of
-// another block or wall (minimum image in periodic directions): a liquid laid over plates or
-// grains then starts one spacing from their particles, as it does next to a lattice wall.
-void leave_out_sites_at_solids(const Scene& scene, std::vector<LatticeSite>& sites) {
-  const auto nb = static_cast<int>(scene.blocks.size());
-  auto around = [&](const LatticeSite& s) {
-    return s.source < nb && scene.blocks[static_cast<std::size_t>(s.source)].around_solids;
-  };
-  if (std::none_of(sites.begin(), sites.end(), around)) return;
-  auto solid = [&](const LatticeSite& s) {
-    return s.source >= nb ||
-           scene.blocks[static_cast<std::size_t>(s.source)].kind == ParticleKind::solid;
-  };
-  const Real L0 = scene.spacing;
-  const Box& d = scene.domain;
-  const Real lx = d.xmax - d.xmin, ly = d.ymax - d.ymin;
-  // Cells of L0; a periodic length is a whole number of spacings (scene_reader.cpp).
-  const long long nx = std::max(1LL, std::llround(lx / L0)), ny = std::max(1LL, std::llround(ly / L0));
-  auto wrap = [](long long c, long long n, bool periodic) {
-    return periodic ? ((c % n) + n) % n : c;
-  };
-  auto cell = [&](const LatticeSite& s) {
-    return std::make_pair(
-        wrap(static_cast<long long>(std::floor((s.x - d.xmin) / L0)), nx, scene.periodic_x),
-        wrap(static_cast<long long>(std::floor((s.y - d.ymin) / L0)), ny, scene.periodic_y));
-  };
-  std::map<std::pair<long long, long long>, std::vector<std::size_t>> solids;
-  for (std::size_t i = 0; i < sites.size(); ++i)
-    if (solid(sites[i])) solids[cell(sites[i])].push_back(i);
-  auto near_solid = [&](const LatticeSite& s) {
-    const auto [cx, cy] = cell(s);
-    for (long long dy = -1; dy <= 1; ++dy)
-      for (long long dx = -1; dx <= 1; ++dx) {
-        const auto it =
-            solids.find({wrap(cx + dx, nx, scene.periodic_x), wrap(cy + dy, ny, scene.periodic_y)});
-        if (it == solids.end()) continue;
-        for (const std::size_t j : it->second) {
-          Real ddx = s.x - sites[j].x, ddy = s.y - sites[j].y;
-          if (scene.periodic_x) ddx -= lx * std::round(ddx / lx);
-          if (scene.periodic_y) ddy -= ly * std::round(ddy / ly);
-          if (std::hypot(ddx, ddy) < L0 * (1 - 1e-6)) return true;
-        }
-      }
-    return false;
-  };
-  sites.erase(std::remove_if(sites.begin(), sites.end(),
-                             [&](const LatticeSite& s) { return around(s) && near_solid(s); }),
-              sites.end());
 }
 
 [[noreturn]] void fail_at(const Scene& scene, int source, const std::string& what) {

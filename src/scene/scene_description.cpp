@@ -74,7 +74,8 @@ void describe_shape(std::ostream& o, const Block& b) {
       break;
     case BlockShape::polygon:
       o << "vertices = [";
-      for (std::size_t i = 0; i < b.vertices.size(); ++i) o << (i ? ", " : "") << vec(b.vertices[i]);
+      for (std::size_t i = 0; i < b.vertices.size(); ++i)
+        o << (i ? ", " : "") << vec(b.vertices[i]);
       o << "]  # m, counter-clockwise\n";
       break;
     case BlockShape::circles:

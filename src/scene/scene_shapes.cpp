@@ -79,11 +79,11 @@ void read_rectangle(const Table& t, const Scene& scene, Block& b) {
                       vec_text(b.max));
   const std::string extent = box_text(b.min[0], b.min[1], b.max[0], b.max[1]);
   if (!inside_domain(scene, b.min[0], b.min[1], b.min[0], b.min[1]))
-    t.fail("min", "block '" + b.name + "' " + extent + " lies outside the domain " +
-                      domain_text(scene));
+    t.fail("min",
+           "block '" + b.name + "' " + extent + " lies outside the domain " + domain_text(scene));
   if (!inside_domain(scene, b.max[0], b.max[1], b.max[0], b.max[1]))
-    t.fail("max", "block '" + b.name + "' " + extent + " lies outside the domain " +
-                      domain_text(scene));
+    t.fail("max",
+           "block '" + b.name + "' " + extent + " lies outside the domain " + domain_text(scene));
 }
 
 void read_disc(const Table& t, const Scene& scene, Block& b) {
@@ -187,17 +187,20 @@ void read_fill(const Table& t, Block& b) {
   const std::string fill =
       t.choice("fill", {"conforming", "lattice"}, solid && !rectangle ? "conforming" : "lattice");
   if (fill == "conforming" && !solid)
-    t.fail("fill", "a fluid block is laid on the lattice (fill = \"lattice\"); conforming "
-                   "layers are for solid shapes");
+    t.fail("fill",
+           "a fluid block is laid on the lattice (fill = \"lattice\"); conforming "
+           "layers are for solid shapes");
   b.fill = fill == "conforming" ? BlockFill::conforming : BlockFill::lattice;
   b.around_solids = t.boolean("around_solids", false);
   if (b.around_solids && solid)
-    t.fail("around_solids", "only a fluid block is laid around the solids (it leaves out its "
-                            "sites within one spacing of a solid particle)");
+    t.fail("around_solids",
+           "only a fluid block is laid around the solids (it leaves out its "
+           "sites within one spacing of a solid particle)");
   if (t.has("layers")) {
     if (b.fill != BlockFill::conforming)
-      t.fail("layers", "layers (a hollow solid of the outer layers only) needs fill = "
-                       "\"conforming\"");
+      t.fail("layers",
+             "layers (a hollow solid of the outer layers only) needs fill = "
+             "\"conforming\"");
     b.layers = static_cast<int>(t.integer("layers", 1, 1000, "an integer in [1, 1000]"));
   }
 }
@@ -205,9 +208,9 @@ void read_fill(const Table& t, Block& b) {
 }  // namespace
 
 const std::vector<std::string>& block_shape_keys() {
-  static const std::vector<std::string> keys = {"min",     "max",  "center", "radius", "vertices",
-                                                "circles", "file", "fill",   "layers",
-                                                "around_solids"};
+  static const std::vector<std::string> keys = {"min",      "max",          "center", "radius",
+                                                "vertices", "circles",      "file",   "fill",
+                                                "layers",   "around_solids"};
   return keys;
 }
 

@@ -79,8 +79,8 @@ bool inside_polygon(const std::vector<Vec2>& v, Real x, Real y, Real tolerance) 
   for (std::size_t i = 0; i < v.size(); ++i) {
     const Vec2 &a = v[i], &b = v[(i + 1) % v.size()];
     const Real ex = b[0] - a[0], ey = b[1] - a[1];
-    const Real t = std::fmin(1, std::fmax(0, ((x - a[0]) * ex + (y - a[1]) * ey) /
-                                                 (ex * ex + ey * ey)));
+    const Real t =
+        std::fmin(1, std::fmax(0, ((x - a[0]) * ex + (y - a[1]) * ey) / (ex * ex + ey * ey)));
     best = std::fmin(best, std::hypot(a[0] + t * ex - x, a[1] + t * ey - y));
   }
   return best <= tolerance;
@@ -93,8 +93,8 @@ SurfaceDistance polygon_surface(const std::vector<Vec2>& v, Real x, Real y) {
     const Vec2 &a = v[i], &b = v[(i + 1) % v.size()];
     const Real ex = b[0] - a[0], ey = b[1] - a[1];
     const Real length = std::hypot(ex, ey);
-    const Real t = std::fmin(1, std::fmax(0, ((x - a[0]) * ex + (y - a[1]) * ey) /
-                                                 (length * length)));
+    const Real t =
+        std::fmin(1, std::fmax(0, ((x - a[0]) * ex + (y - a[1]) * ey) / (length * length)));
     const Real px = a[0] + t * ex, py = a[1] + t * ey;
     const Real d = std::hypot(px - x, py - y);
     if (!(d < out.depth)) continue;

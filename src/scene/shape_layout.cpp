@@ -83,8 +83,8 @@ std::vector<std::size_t> union_members(const std::vector<CircleShape>& circles,
 
 // The deepest of the circles that contain (x, y): the depth below the union's surface is at
 // least this, and equal to it away from where grains meet.
-SurfaceDistance union_surface(const std::vector<CircleShape>& circles, const CircleBins& bins, Real x,
-                              Real y) {
+SurfaceDistance union_surface(const std::vector<CircleShape>& circles, const CircleBins& bins,
+                              Real x, Real y) {
   SurfaceDistance best;
   best.depth = -1;
   bins.near(x, y, [&](std::size_t i) {
@@ -95,14 +95,15 @@ SurfaceDistance union_surface(const std::vector<CircleShape>& circles, const Cir
 }
 
 // Rings of circle `index`, leaving out the points inside an earlier member of the union.
-void lay_out_rings(const std::vector<CircleShape>& circles, const CircleBins& bins, std::size_t index,
-                   Real L0, int max_layers, int source, std::vector<LatticeSite>& sites) {
+void lay_out_rings(const std::vector<CircleShape>& circles, const CircleBins& bins,
+                   std::size_t index, Real L0, int max_layers, int source,
+                   std::vector<LatticeSite>& sites) {
   const CircleShape& c = circles[index];
   auto inside_earlier = [&](Real x, Real y) {
     bool inside = false;
     bins.near(x, y, [&](std::size_t j) {
-      if (j < index && std::hypot(x - circles[j].center[0], y - circles[j].center[1]) <
-                           circles[j].radius)
+      if (j < index &&
+          std::hypot(x - circles[j].center[0], y - circles[j].center[1]) < circles[j].radius)
         inside = true;
     });
     return inside;
@@ -160,9 +161,11 @@ void lay_out_circles_lattice(const std::vector<CircleShape>& circles, const Circ
   for (const CircleShape& c : circles) {
     const Real r2 = c.radius * c.radius * (1 + 1e-9);
     const long i0 = std::max(0L, index_of(xs, c.center[0] - c.radius));
-    const long i1 = std::min(static_cast<long>(xs.size()) - 1, index_of(xs, c.center[0] + c.radius) + 1);
+    const long i1 =
+        std::min(static_cast<long>(xs.size()) - 1, index_of(xs, c.center[0] + c.radius) + 1);
     const long j0 = std::max(0L, index_of(ys, c.center[1] - c.radius));
-    const long j1 = std::min(static_cast<long>(ys.size()) - 1, index_of(ys, c.center[1] + c.radius) + 1);
+    const long j1 =
+        std::min(static_cast<long>(ys.size()) - 1, index_of(ys, c.center[1] + c.radius) + 1);
     for (long j = j0; j <= j1; ++j)
       for (long i = i0; i <= i1; ++i) {
         const Real dx = xs[i] - c.center[0], dy = ys[j] - c.center[1];
@@ -318,7 +321,8 @@ void lay_out_polygon_lattice(const std::vector<Vec2>& v, bool solid, Real L0, in
   for (Real y : lattice_positions(y0, y1, L0))
     for (Real x : lattice_positions(x0, x1, L0))
       if (inside_polygon(v, x, y, boundary_tolerance * L0))
-        sites.push_back(site(source, x, y, 0, solid ? polygon_surface(v, x, y) : SurfaceDistance{}));
+        sites.push_back(
+            site(source, x, y, 0, solid ? polygon_surface(v, x, y) : SurfaceDistance{}));
 }
 
 }  // namespace

@@ -188,8 +188,8 @@ TEST(SolidShapes, RotatedSquareHasLayersAlongItsSides) {
   // A square of side 20 L0 rotated by 30 degrees: 10 layers, 4 (20 - 2k - 1) sites each.
   const double c = std::cos(pi / 6), sn = std::sin(pi / 6), half = 0.1;
   std::vector<Vec2> v;
-  for (const auto& corner : {Vec2{-half, -half}, Vec2{half, -half}, Vec2{half, half},
-                             Vec2{-half, half}})
+  for (const auto& corner :
+       {Vec2{-half, -half}, Vec2{half, -half}, Vec2{half, half}, Vec2{-half, half}})
     v.push_back({0.4 + c * corner[0] - sn * corner[1], 0.4 + sn * corner[0] + c * corner[1]});
   const Sites s = check_conforming_polygon(v);
   std::size_t expected = 0;
@@ -226,8 +226,8 @@ TEST(SolidShapes, ConcavePolygonRoundsItsReflexCorner) {
 
 TEST(SolidShapes, LatticePolygonTakesTheSitesInside) {
   const std::vector<Vec2> v = {{0.0, 0.0}, {0.3, 0.05}, {0.12, 0.27}};
-  const Sites s = solids_of(solid("p", "shape = \"polygon\"\nfill = \"lattice\"\n" +
-                                           vertices_text(v)));
+  const Sites s =
+      solids_of(solid("p", "shape = \"polygon\"\nfill = \"lattice\"\n" + vertices_text(v)));
   // Brute force over the bounding box's lattice.
   std::size_t expected = 0;
   const auto xs = lattice_positions(0.0, 0.3, L0), ys = lattice_positions(0.0, 0.27, L0);
@@ -246,8 +246,8 @@ TEST(SolidShapes, CirclesFormTheirUnion) {
   // where they overlap filled.
   const std::string two = "[0.2, 0.2, 0.06], [0.28, 0.21, 0.05]";
   const Sites both = solids_of(solid("pack", "shape = \"circles\"\ncircles = [" + two + "]\n"));
-  const Sites extra = solids_of(solid(
-      "pack", "shape = \"circles\"\ncircles = [" + two + ", [0.19, 0.2, 0.03], [0.28, 0.21, 0.05]]\n"));
+  const Sites extra = solids_of(solid("pack", "shape = \"circles\"\ncircles = [" + two +
+                                                  ", [0.19, 0.2, 0.03], [0.28, 0.21, 0.05]]\n"));
   ASSERT_EQ(both.size(), extra.size());
   EXPECT_GE(min_spacing(both), 0.5 * L0 * (1 - 1e-9));
   bool lens = false;
@@ -261,7 +261,8 @@ TEST(SolidShapes, CirclesFormTheirUnion) {
   }
   EXPECT_TRUE(lens);
   // Apart, the circles are each their own disc: counts add up.
-  const Sites apart = solids_of(solid("pack", "shape = \"circles\"\ncircles = [[0.2, 0.2, 0.06], [0.5, 0.5, 0.05]]\n"));
+  const Sites apart = solids_of(
+      solid("pack", "shape = \"circles\"\ncircles = [[0.2, 0.2, 0.06], [0.5, 0.5, 0.05]]\n"));
   const Sites a = solids_of(solid("g", "shape = \"disc\"\ncenter = [0.2, 0.2]\nradius = 0.06\n"));
   const Sites b = solids_of(solid("g", "shape = \"disc\"\ncenter = [0.5, 0.5]\nradius = 0.05\n"));
   EXPECT_EQ(apart.size(), a.size() + b.size());
@@ -269,8 +270,8 @@ TEST(SolidShapes, CirclesFormTheirUnion) {
 
 TEST(SolidShapes, HollowLayersAndLatticeDiscs) {
   // layers = 3: only the outer three rings.
-  const Sites hollow = solids_of(solid(
-      "g", "shape = \"disc\"\ncenter = [0.2, 0.2]\nradius = 0.1\nlayers = 3\n"));
+  const Sites hollow =
+      solids_of(solid("g", "shape = \"disc\"\ncenter = [0.2, 0.2]\nradius = 0.1\nlayers = 3\n"));
   std::size_t expected = 0;
   for (int k = 0; k < 3; ++k) expected += std::lround(2 * pi * (0.1 - (k + 0.5) * L0) / L0);
   EXPECT_EQ(hollow.size(), expected);
