@@ -368,6 +368,37 @@ TEST(SolidShapes, CircleFileIsReadAndDescribedInline) {
   }
 }
 
+TEST(SolidShapes, ShapeAndProbeKeysReadBackFromTheDescription) {
+  const std::string text = scene_text(
+      solid("wedge", "shape = \"polygon\"\nfill = \"lattice\"\n"
+                     "vertices = [[0.0, 0.0], [0.1, 0.3], [0.3, 0.0], [0.0, 0.0]]\n") +
+      solid("shell", "shape = \"circles\"\ncircles = [[0.6, 0.6, 0.1]]\nlayers = 2\n") +
+      "[[block]]\nname = \"pool\"\nmaterial = \"water\"\nmin = [-0.5, -0.5]\n"
+      "max = [-0.1, -0.1]\naround_solids = true\n"
+      "[[liquid_region]]\nname = \"slot\"\nmin = [0.0, 0.1]\nmax = [0.2, 0.9]\nfront = \"-x\"\n"
+      "[[liquid_region]]\nname = \"all\"\nmin = [-1, -1]\nmax = [2, 2]\n");
+  const Scene s = parse_scene(text, "k.toml");
+  const Block& wedge = s.blocks[1];
+  EXPECT_EQ(wedge.shape, BlockShape::polygon);
+  EXPECT_EQ(wedge.fill, BlockFill::lattice);
+  // The closing vertex is dropped and the clockwise list stored counter-clockwise.
+  ASSERT_EQ(wedge.vertices.size(), 3u);
+  EXPECT_GT(signed_area(wedge.vertices), 0);
+  EXPECT_NEAR(signed_area(wedge.vertices), 0.3 * 0.3 / 2, 1e-15);
+  EXPECT_EQ(s.blocks[2].fill, BlockFill::conforming);
+  EXPECT_EQ(s.blocks[2].layers, 2);
+  EXPECT_TRUE(s.blocks[3].around_solids);
+  ASSERT_EQ(s.liquid_region_probes.size(), 2u);
+  EXPECT_EQ(s.liquid_region_probes[0].front_axis, 0);
+  EXPECT_EQ(s.liquid_region_probes[0].front_sign, -1);
+  EXPECT_EQ(s.liquid_region_probes[1].front_axis, -1);
+  const std::string described = describe_scene(s);
+  const Scene again = parse_scene(described, "k.toml");
+  EXPECT_EQ(describe_scene(again), described);
+  EXPECT_EQ(again.blocks[1].vertices, wedge.vertices);
+  EXPECT_EQ(build_particles(again).size(), build_particles(s).size());
+}
+
 TEST(SolidShapes, CircleFileErrorsNameTheLine) {
   struct Case {
     std::string text, fragment;
