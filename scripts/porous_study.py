@@ -4,7 +4,7 @@ and the grain pack, for each wall option.
 
     /usr/bin/python3 scripts/porous_study.py jurin    [--walls mk,dbc] [--out output/porous]
     /usr/bin/python3 scripts/porous_study.py washburn [--walls mk,mk_eta,dbc]
-    /usr/bin/python3 scripts/porous_study.py pack     [--walls mk]
+    /usr/bin/python3 scripts/porous_study.py pack     [--walls dbc]
         [--jobs 2] [--capsph build/capsph] [--analyse-only]
 
 Each variant runs once (`capsph run`, one OpenMP thread, `nice`, `--jobs` at a time) into
@@ -314,7 +314,7 @@ def main():
     ap.add_argument("--capsph", default="build/capsph")
     ap.add_argument("--analyse-only", action="store_true")
     args = ap.parse_args()
-    default = {"jurin": "mk,dbc", "washburn": "mk,mk_eta,dbc", "pack": "mk"}[args.case]
+    default = {"jurin": "mk,dbc", "washburn": "mk,mk_eta,dbc", "pack": "dbc"}[args.case]
     args.walls = (args.walls or default).split(",")
     for wall in args.walls:
         if wall not in WALLS:

@@ -84,7 +84,8 @@ add_test(NAME extremes
 set_tests_properties(extremes PROPERTIES PROCESSORS 2 TIMEOUT 300)
 # Jurin's law end to end (tests/porous/check_jurin.py, docs/porous.md): the sessile calibration
 # of the angle on the build's wall, then the capillary depression of cases/jurin_slot.toml at
-# the CI's cost (g = 400 m/s^2, 14 ms); about 25 s on 2 idle cores.
+# the CI's cost (g = 400 m/s^2, 20 ms); about 30 s on 2 idle cores (estimated from instruction
+# counts; on the loaded development machine it took TBD s).
 add_test(NAME porous.jurin
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/porous/check_jurin.py
                  $<TARGET_FILE:capsph> ${CMAKE_CURRENT_BINARY_DIR}/porous_jurin)
