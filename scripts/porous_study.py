@@ -39,7 +39,7 @@ WALLS = {
                        "interfacial_viscosity.cutoff=1e-4"],
                "angles": {65: (0.784, 65.0), 120: (0.265, 120.0)}},
     "dbc": {"label": "dynamic boundary, Morris no-slip", "set": ["repulsive_wall.enabled=false"],
-            "angles": {65: (0.697, 65.7), 120: (0.233, 119.6)}},
+            "angles": {51: (0.8, 51.2), 65: (0.697, 65.7), 120: (0.233, 119.6)}},
 }
 
 
@@ -181,18 +181,18 @@ def jurin(args):
 # ---- Lucas-Washburn -----------------------------------------------------------------------
 
 
-def run_per_wall(args, case, scene):
-    """One run of `scene` per wall option at 65 degrees: (root, variants)."""
+def run_per_wall(args, case, scene, angle):
+    """One run of `scene` per wall option at `angle` (a key of its calibration): (root, variants)."""
     root = os.path.join(args.out, case)
-    variants = [(wall, scene, os.path.join(root, wall), WALLS[wall]["set"] + strength_override(wall, 65))
-                for wall in args.walls]
+    variants = [(wall, scene, os.path.join(root, wall),
+                 WALLS[wall]["set"] + strength_override(wall, angle)) for wall in args.walls]
     if not args.analyse_only:
         run_all(variants, args.capsph, args.jobs)
     return root, variants
 
 
 def washburn(args):
-    root, variants = run_per_wall(args, "washburn", "cases/washburn_slot.toml")
+    root, variants = run_per_wall(args, "washburn", "cases/washburn_slot.toml", 65)
     w = 6e-4
     rows, curves = [], []
     mu = 0.1
@@ -242,7 +242,7 @@ def washburn(args):
 
 
 def pack(args):
-    root, variants = run_per_wall(args, "pack", "cases/grain_pack.toml")
+    root, variants = run_per_wall(args, "pack", "cases/grain_pack.toml", 51)
     rows, curves = [], []
     for wall, _, out, _ in variants:
         if not os.path.exists(os.path.join(out, "run.toml")):
