@@ -2,16 +2,16 @@
 """Runs and analyses the capillary cases of docs/porous.md: Jurin rise, Lucas-Washburn imbibition
 and the grain pack, for each wall option.
 
-    /usr/bin/python3 scripts/porous_study.py jurin    [--walls mk,dbc] [--out output/porous]
-    /usr/bin/python3 scripts/porous_study.py washburn [--walls mk,mk_eta,dbc]
-    /usr/bin/python3 scripts/porous_study.py pack     [--walls dbc]
+    /usr/bin/python3 scripts/porous_study.py jurin    [--walls ext,dyn] [--out output/porous]
+    /usr/bin/python3 scripts/porous_study.py washburn [--walls ext,ext_ns,dyn]
+    /usr/bin/python3 scripts/porous_study.py pack     [--walls ext]
         [--jobs 2] [--capsph build/capsph] [--analyse-only]
 
 Each variant runs once (`capsph run`, one OpenMP thread, `nice`, `--jobs` at a time) into
 OUT/<case>/<variant>; a variant whose run.toml exists is not run again. The tables (CSV and
 Markdown) and figures go to OUT/<case>/. A wall option is an entry of WALLS below: the overrides
-that select it and the liquid-solid strength ratios its sessile calibration gives for 65 and
-120 degrees, with the angles measured at those ratios. A new wall treatment is one more entry.
+that select it and the liquid-solid strength ratios its sessile calibration gives for its
+angles, with the angles measured at those ratios. A new wall treatment is one more entry.
 """
 import argparse
 import io
@@ -28,18 +28,25 @@ SIGMA = 0.073   # N/m it gives (docs/capillary.md: 0.0733 +- 0.0005 measured)
 RHO = 1000.0
 L0 = 5e-5
 
-# Wall options: overrides, and {angle: (s_ls/s_ll, calibrated advancing angle in degrees)} from
-# sessile drops (capsph calibrate --contact-angle for Monaghan-Kajtar, docs/sessile.md; the
-# dynamic-boundary angles from cases/sessile_drop.toml runs, docs/porous.md).
+# Wall options (docs/walls.md): overrides of the case files' wall (the tube's: extrapolated, free
+# slip, the Monaghan-Kajtar guard, smooth eta*), and {angle: (s_ls/s_ll, advancing angle of a
+# sessile drop at that ratio in degrees)}: the extrapolated wall's from `capsph calibrate`
+# (docs/sessile.md, mean of both contact lines), the others' from cases/sessile_drop.toml runs
+# on the option (docs/porous.md).
 WALLS = {
-    "mk": {"label": "Monaghan-Kajtar", "set": ["repulsive_wall.enabled=true"],
-           "angles": {65: (0.784, 65.0), 120: (0.265, 120.0)}},
-    "mk_eta": {"label": "Monaghan-Kajtar + eta* 0.002 Pa s",
-               "set": ["repulsive_wall.enabled=true", "interfacial_viscosity.eta=0.002",
-                       "interfacial_viscosity.cutoff=1e-4"],
-               "angles": {65: (0.784, 65.0), 120: (0.265, 120.0)}},
-    "dbc": {"label": "dynamic boundary, Morris no-slip", "set": ["repulsive_wall.enabled=false"],
+    "ext": {"label": "extrapolated, free slip, guard, smooth eta* (the tube's)", "set": [],
+            "angles": {45: (0.7643, 44.2), 65: (0.6717, 66.2), 120: (0.2337, 119.8)}},
+    "ext_ns": {"label": "extrapolated, Morris no-slip, guard",
+               "set": ["boundary.viscous=no_slip", "interfacial_viscosity.enabled=false"],
+               "angles": {45: (0.7643, 44.2), 65: (0.6717, 66.2), 120: (0.2337, 119.8)}},
+    "dyn": {"label": "dynamic, Morris no-slip",
+            "set": ["boundary.model=dynamic", "boundary.viscous=no_slip",
+                    "repulsive_wall.enabled=false", "interfacial_viscosity.enabled=false"],
             "angles": {51: (0.8, 51.2), 65: (0.697, 65.7), 120: (0.233, 119.6)}},
+    "rep": {"label": "repulsive (Monaghan-Kajtar of range h), free slip",
+            "set": ["boundary.model=repulsive", "repulsive_wall.range=0.0",
+                    "interfacial_viscosity.enabled=false"],
+            "angles": {65: (0.784, 65.0), 120: (0.265, 120.0)}},
 }
 
 
@@ -181,18 +188,20 @@ def jurin(args):
 # ---- Lucas-Washburn -----------------------------------------------------------------------
 
 
-def run_per_wall(args, case, scene, angle):
-    """One run of `scene` per wall option at `angle` (a key of its calibration): (root, variants)."""
+def run_per_wall(args, case, scene, angle_of):
+    """One run of `scene` per wall option, at the angle angle_of(wall) (a key of its
+    calibration): (root, variants)."""
     root = os.path.join(args.out, case)
     variants = [(wall, scene, os.path.join(root, wall),
-                 WALLS[wall]["set"] + strength_override(wall, angle)) for wall in args.walls]
+                 WALLS[wall]["set"] + strength_override(wall, angle_of(wall)))
+                for wall in args.walls]
     if not args.analyse_only:
         run_all(variants, args.capsph, args.jobs)
     return root, variants
 
 
 def washburn(args):
-    root, variants = run_per_wall(args, "washburn", "cases/washburn_slot.toml", 65)
+    root, variants = run_per_wall(args, "washburn", "cases/washburn_slot.toml", lambda wall: 65)
     w = 6e-4
     rows, curves = [], []
     mu = 0.1
@@ -242,7 +251,9 @@ def washburn(args):
 
 
 def pack(args):
-    root, variants = run_per_wall(args, "pack", "cases/grain_pack.toml", 51)
+    # Each option at its wettest calibrated angle (the pack's front stalls at 65 degrees).
+    root, variants = run_per_wall(args, "pack", "cases/grain_pack.toml",
+                                  lambda wall: min(WALLS[wall]["angles"]))
     rows, curves = [], []
     for wall, _, out, _ in variants:
         if not os.path.exists(os.path.join(out, "run.toml")):
@@ -314,7 +325,7 @@ def main():
     ap.add_argument("--capsph", default="build/capsph")
     ap.add_argument("--analyse-only", action="store_true")
     args = ap.parse_args()
-    default = {"jurin": "mk,dbc", "washburn": "mk,mk_eta,dbc", "pack": "dbc"}[args.case]
+    default = {"jurin": "ext", "washburn": "ext,ext_ns,dyn", "pack": "ext"}[args.case]
     args.walls = (args.walls or default).split(",")
     for wall in args.walls:
         if wall not in WALLS:

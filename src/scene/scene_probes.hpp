@@ -1,6 +1,6 @@
 #pragma once
-// Interpretation of the [[contact_angle]] and [[liquid_region]] probes of a scene
-// (docs/scene_reference.md).
+// Interpretation of the probes of a scene, [[contact_angle]], [[liquid_region]] and
+// [[velocity_profile]] (docs/scene_reference.md).
 #include "scene/scene_toml.hpp"
 
 namespace capsph::detail {
@@ -10,5 +10,8 @@ void read_contact_angle_probes(const Table& top, Scene& scene);
 
 // Fills scene.liquid_region_probes; needs the domain.
 void read_liquid_region_probes(const Table& top, Scene& scene);
+
+// Fills scene.velocity_profile_probes (names unique among all probes' series columns).
+void read_velocity_profile_probes(const Table& top, Scene& scene);
 
 }  // namespace capsph::detail

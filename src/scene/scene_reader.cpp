@@ -3,6 +3,7 @@
 #include "scene/scene_reader.hpp"
 #include "scene/scene_precision.hpp"
 
+#include "scene/scene_boundary.hpp"
 #include "scene/scene_capillary.hpp"
 
 #include "scene/particle_builder.hpp"
@@ -70,15 +71,19 @@ void read_domain(const Table& top, Scene& scene) {
 
 void read_discretisation(const Table& top, Scene& scene) {
   const Table t = top.table("discretisation", "[discretisation]",
-                            {"spacing", "h_over_spacing", "kernel", "precision", "reorder_every"});
+                            {"spacing", "h_over_spacing", "kernel", "precision", "reorder_every",
+                             "skin_over_spacing"});
   scene.spacing = t.real("spacing", Range::positive(), "m");
   scene.h_over_spacing = t.real("h_over_spacing", Range::closed(0.5, 4), "", 1.3);
+  scene.skin_over_spacing =
+      t.real("skin_over_spacing", Range::closed(0, 2), "", default_skin_over_spacing);
   scene.kernel = parse_smoothing_kernel(
       t.choice("kernel", {"gaussian", "cubic_spline", "wendland_c2"}, "gaussian"));
   scene.precision = parse_precision(t.choice("precision", {"double", "mixed", "float"}, "double"));
   if (t.has("reorder_every"))
-    t.fail("reorder_every", "this key was removed: particles are now put into cell order at every "
-                            "step, which the vectorised pair loops need (docs/performance.md); "
+    t.fail("reorder_every", "this key was removed: particles are put into cell order at every "
+                            "neighbour build, which the vectorised pair loops need; the builds "
+                            "are set by discretisation.skin_over_spacing (docs/solver.md); "
                             "delete it");
 }
 
@@ -87,7 +92,8 @@ void read_discretisation(const Table& top, Scene& scene) {
 // lattice would have a seam where the period closes.
 void check_domain_against_spacing(const Table& top, const Scene& scene) {
   const Table t = top.table("domain", "[domain]", {"min", "max", "periodic_x", "periodic_y"});
-  const Real cutoff = smoothing_support_factor(scene.kernel) * scene.smoothing_length();
+  const Real cutoff = smoothing_support_factor(scene.kernel) * scene.smoothing_length() +
+                      scene.skin_over_spacing * scene.spacing;
   try {
     make_cell_grid(scene.domain, cutoff, scene.periodic_x, scene.periodic_y);
   } catch (const std::invalid_argument& e) {
@@ -211,8 +217,8 @@ Scene parse_scene(const std::string& text, const std::string& file,
 
   const Table top(ctx, &root, "", "the top level",
                   {"scene", "domain", "discretisation", "time", "physics", "output", "material",
-                   "block", "wall", "motion", "pair_force", "repulsive_wall",
-                   "interfacial_viscosity", "contact_angle", "liquid_region"});
+                   "block", "wall", "motion", "boundary", "pair_force", "repulsive_wall",
+                   "interfacial_viscosity", "contact_angle", "liquid_region", "velocity_profile"});
   const Table info = top.table("scene", "[scene]", {"name"});
   std::string stem = std::filesystem::path(file).stem().string();
   scene.name = info.string("name", stem.empty() ? std::string("scene") : stem);
@@ -225,8 +231,10 @@ Scene parse_scene(const std::string& text, const std::string& file,
   read_output(top, scene);
   detail::read_objects(top, scene);
   detail::read_capillary(top, scene);
+  detail::read_boundary(top, scene);
   detail::read_contact_angle_probes(top, scene);
   detail::read_liquid_region_probes(top, scene);
+  detail::read_velocity_profile_probes(top, scene);
   read_pressure_clamp(top, scene);
   check_particle_estimate(top, scene);
   detail::check_precision_resolves_motions(scene);

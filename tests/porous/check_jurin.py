@@ -1,18 +1,20 @@
 #!/usr/bin/python3
 """Jurin's law in a 2D slot, end to end (cases/jurin_slot.toml, docs/porous.md).
 
-    check_jurin.py CAPSPH WORK_DIR [--ratio 0.233] [--set KEY=VALUE ...]
+    check_jurin.py CAPSPH WORK_DIR [--ratio 0.2337] [--set KEY=VALUE ...]
 
 The capillary depression of a non-wetting slot, 120 degrees (above 90 the sessile drops show
-one static angle, no hysteresis: docs/sessile.md), w = 12 L0, on dynamic boundary particles
-(the option of jurin_slot.toml, set for both runs by the default --set), at the CI's cost: g = 400 m/s^2 (a depression of 6 L0; the case file's
-g = 100 is the documented run, docs/porous.md) and 20 ms of a damped approach, whose end is
-extrapolated by fitting a + b exp(-t/tau) from 4 ms on.
+one static angle, no hysteresis: docs/sessile.md), w = 12 L0, on the case's wall (the tube's:
+extrapolated, free slip, the Monaghan-Kajtar guard; docs/walls.md), at the CI's cost:
+g = 400 m/s^2 (a depression of 6 L0; the case file's g = 100 is the documented run,
+docs/porous.md) and 20 ms of a damped approach, whose end is extrapolated by fitting
+a + b exp(-t/tau) from 4 ms on.
 The reference angle is measured alongside, as the sessile calibration measures it: the advancing
 drop of cases/sessile_drop.toml at the same liquid-solid ratio and wall option (the --set
 arguments go to both runs), 12 ms, the mean of its two [[contact_angle]] probes over the last
-2 ms (steady from 8 ms: 120.4 degrees at 8, 11 and 15 ms). Another wall option: its --set and
-its 120-degree ratio (--ratio). Checks:
+2 ms (on this wall the calibration's 119.8 degrees is steady to 0.5 degrees over 3 ms,
+docs/sessile.md). Another wall option: its --set (e.g. boundary.model=dynamic) and its
+120-degree ratio (--ratio). Checks:
 - the settled depression h matches h = 2 sigma cos(theta) / (rho g w) within 5 % (the issue's
   bound; +-1 degree of angle at 120 is +-3 % of cos theta);
 - the fit is an approach to rest: tau under half the window, and the last row within 5 % of h,
@@ -53,11 +55,10 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("capsph")
     ap.add_argument("work")
-    ap.add_argument("--ratio", type=float, default=0.233,
-                    help="s_ls/s_ll for 120 degrees on the wall option (dynamic boundary: 0.233)")
-    ap.add_argument("--set", action="append", default=["repulsive_wall.enabled=false"],
-                    help="override for both runs (default: the dynamic-boundary wall, the "
-                         "option of jurin_slot.toml; sessile_drop.toml's own is Monaghan-Kajtar)")
+    ap.add_argument("--ratio", type=float, default=0.2337,
+                    help="s_ls/s_ll for 120 degrees on the wall option (extrapolated: 0.2337)")
+    ap.add_argument("--set", action="append", default=[],
+                    help="override for both runs (both case files default to the tube's wall)")
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     strength = f"pair_force.strength[1].s={args.ratio * ps.S_LL!r}"
