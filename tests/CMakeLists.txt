@@ -90,10 +90,10 @@ add_test(NAME walls.near_wall
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/walls/near_wall.sh $<TARGET_FILE:capsph>
                  ${CMAKE_CURRENT_BINARY_DIR}/walls_near_wall)
 set_tests_properties(walls.near_wall PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
-# Jurin's law end to end (tests/porous/check_jurin.py, docs/porous.md): the sessile calibration
-# of the angle on the build's wall, then the capillary depression of cases/jurin_slot.toml at
-# the CI's cost (g = 400 m/s^2, 20 ms); about 30 s on 2 idle cores (estimated from instruction
-# counts; on the loaded development machine it took TBD s).
+# Jurin's law end to end (tests/porous/check_jurin.py, docs/porous.md): the 120-degree angle of
+# a sessile drop on the case's wall and the capillary depression of cases/jurin_slot.toml at the
+# CI's cost (g = 400 m/s^2, 28 ms), two one-thread runs side by side: 28 CPU-s, 101 s on the
+# loaded development machine.
 add_test(NAME porous.jurin
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/porous/check_jurin.py
                  $<TARGET_FILE:capsph> ${CMAKE_CURRENT_BINARY_DIR}/porous_jurin)
