@@ -262,8 +262,10 @@ def pack(args):
         t = s["time"]
         sat = s["saturation_pack"]
         rec = run_record(out)
-        times = {f"S_at_{ms}ms": float(np.interp(ms * 1e-3, t, sat)) for ms in (5, 10, 15, 20, 25)}
-        rows.append(dict(wall=wall, **times, particles=int(rec["particles"]),
+        # nan past the run's end (an interrupted run keeps its record and can be continued).
+        times = {f"S_at_{ms}ms": float(np.interp(ms * 1e-3, t, sat)) if ms * 1e-3 <= t[-1]
+                 else math.nan for ms in (2.5, 5, 7.5, 10, 15)}
+        rows.append(dict(wall=wall, **times, t_end_ms=1e3 * t[-1], particles=int(rec["particles"]),
                          steps=int(rec["steps"]), wall_s=rec["wall_time"]))
         curves.append((wall, t, sat))
     write_table(rows, root, "pack")
