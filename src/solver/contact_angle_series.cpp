@@ -3,6 +3,7 @@
 #include "analysis/contact_angle.hpp"
 #include "analysis/velocity_profile.hpp"
 #include "output/time_series_writer.hpp"
+#include "solver/liquid_region_series.hpp"
 
 namespace capsph {
 
@@ -11,6 +12,8 @@ std::vector<std::string> series_columns(const Scene& scene) {
   for (const auto& p : scene.contact_angle_probes)
     for (const char* prefix : {"theta_", "contact_x_", "contact_y_", "fit_points_"})
       columns.push_back(prefix + p.name);
+  const std::vector<std::string> regions = liquid_region_columns(scene);
+  columns.insert(columns.end(), regions.begin(), regions.end());
   for (const auto& p : scene.velocity_profile_probes)
     for (const char* prefix : {"u_wall_", "u_centre_", "profile_points_"})
       columns.push_back(prefix + p.name);
