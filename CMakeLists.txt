@@ -15,10 +15,12 @@ option(CAPSPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBeha
 option(CAPSPH_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 # Kokkos: an installed one (Kokkos_ROOT or the system), 3.4 or 4.x; scripts/setup builds one
-# with OpenMP + Serial when none is found.
+# with OpenMP + Serial when none is found, scripts/build_cuda one with CUDA + Serial (its build
+# compiles with Kokkos' nvcc_wrapper: docs/cuda.md).
 find_package(Kokkos 3.4 REQUIRED)
 kokkos_check(DEVICES OpenMP RETURN_VALUE CAPSPH_HAVE_OPENMP)
-if(NOT CAPSPH_HAVE_OPENMP)
+kokkos_check(DEVICES Cuda RETURN_VALUE CAPSPH_HAVE_CUDA)
+if(NOT CAPSPH_HAVE_OPENMP AND NOT CAPSPH_HAVE_CUDA)
   message(WARNING "Kokkos at ${Kokkos_DIR} has no OpenMP backend: capsph will run serially")
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

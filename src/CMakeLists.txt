@@ -14,8 +14,13 @@ target_include_directories(capsph_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_features(capsph_core PUBLIC cxx_std_17)
 capsph_set_warnings(capsph_core)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" capsph_build_type)
+# A CUDA build also names the toolkit and the GPU architecture it compiled for (docs/cuda.md).
+set(capsph_device_description "")
+if(CAPSPH_HAVE_CUDA)
+  set(capsph_device_description " CUDA ${CUDAToolkit_VERSION} ${Kokkos_ARCH}")
+endif()
 set_source_files_properties(core/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
-  "CAPSPH_BUILD_DESCRIPTION=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS_${capsph_build_type}} ${CAPSPH_ARCH_FLAGS}\"")
+  "CAPSPH_BUILD_DESCRIPTION=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS_${capsph_build_type}} ${CAPSPH_ARCH_FLAGS}${capsph_device_description}\"")
 
 # The `capsph` program.
 file(GLOB capsph_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)

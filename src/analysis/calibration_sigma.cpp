@@ -1,5 +1,6 @@
 #include "analysis/calibration_sigma.hpp"
 
+#include "core/execution_spaces.hpp"
 #include "forces/pair_force_shapes.hpp"
 #include "output/profiling_region.hpp"
 #include "scene/particle_builder.hpp"
@@ -131,13 +132,9 @@ SigmaCalibration calibrate_surface_tension(const Scene& scene,
   return cal;
 }
 
-#ifdef KOKKOS_ENABLE_SERIAL
-template SigmaCalibration calibrate_surface_tension<Kokkos::Serial>(const Scene&,
-                                                                    const CalibrationSettings&);
-#endif
-#ifdef KOKKOS_ENABLE_OPENMP
-template SigmaCalibration calibrate_surface_tension<Kokkos::OpenMP>(const Scene&,
-                                                                    const CalibrationSettings&);
-#endif
+#define CAPSPH_INSTANTIATE_SIGMA_CALIBRATION(Space)                      \
+  template SigmaCalibration calibrate_surface_tension<Space>(const Scene&, \
+                                                             const CalibrationSettings&);
+CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_INSTANTIATE_SIGMA_CALIBRATION)
 
 }  // namespace capsph

@@ -2,6 +2,7 @@
 
 #include "analysis/calibration_sigma.hpp"
 #include "analysis/calibration_theta.hpp"
+#include "core/execution_spaces.hpp"
 #include "core/version.hpp"
 #include "output/atomic_file.hpp"
 #include "output/run_record.hpp"
@@ -194,16 +195,9 @@ int calibrate_contact_angle_command(const CalibrateArguments& args, const Scene&
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
-  ThetaCalibration c;
-  switch (args.backend) {
-#ifdef KOKKOS_ENABLE_OPENMP
-    case Backend::openmp: c = run_theta<Kokkos::OpenMP>(scene, settings); break;
-#endif
-#ifdef KOKKOS_ENABLE_SERIAL
-    case Backend::serial: c = run_theta<Kokkos::Serial>(scene, settings); break;
-#endif
-    default: throw std::runtime_error("backend not in this build");
-  }
+  const ThetaCalibration c = with_execution_space(args.backend, [&](auto space) {
+    return run_theta<typename decltype(space)::type>(scene, settings);
+  });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::filesystem::create_directories(file.parent_path().empty() ? "." : file.parent_path());
   write_text_atomically(file, theta_calibration_toml(c, inputs, backend_name(args.backend)));
@@ -259,16 +253,9 @@ int calibrate_command(const CalibrateArguments& args, std::ostream& out) {
     }
   }
 
-  SigmaCalibration c;
-  switch (args.backend) {
-#ifdef KOKKOS_ENABLE_OPENMP
-    case Backend::openmp: c = run_calibration<Kokkos::OpenMP>(scene, args.radii); break;
-#endif
-#ifdef KOKKOS_ENABLE_SERIAL
-    case Backend::serial: c = run_calibration<Kokkos::Serial>(scene, args.radii); break;
-#endif
-    default: throw std::runtime_error("backend not in this build");
-  }
+  const SigmaCalibration c = with_execution_space(args.backend, [&](auto space) {
+    return run_calibration<typename decltype(space)::type>(scene, args.radii);
+  });
   std::filesystem::create_directories(file.parent_path().empty() ? "." : file.parent_path());
   write_text_atomically(file, calibration_toml(c, key, inputs, backend_name(args.backend)));
 

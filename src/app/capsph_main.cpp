@@ -1,11 +1,11 @@
 // capsph: the command-line program.
 //
-//   capsph run SCENE [--out DIR] [--set key=value ...] [--backend openmp|serial] [--threads N]
+//   capsph run SCENE [--out DIR] [--set key=value ...] [--backend cuda|openmp|serial] [--threads N]
 //              [--checkpoint-every SECONDS] [--restart DIR | --start-from CHECKPOINT]
 //   capsph calibrate SCENE [--radii R1,R2,...] [--set ...] [--out FILE] [--force]
 //                    [--contact-angle [--ratios R1,R2,...] [--branch advancing|receding|both]]
 //   capsph study STUDY_FILE [--out DIR] [--jobs N] [--threads N] [--force] [--no-figures] [--check]
-//   capsph --version | --help
+//   capsph --version | --backends | --help
 //
 // Exit codes: 0 success; 1 run-time failure (output, set-up); 2 bad input (command line,
 // scene file, a checkpoint that cannot be used); 3 the simulation diverged (diagnosis printed,
@@ -49,7 +49,14 @@ const char* exit_code_text =
 
 std::string version_text() {
   return std::string("capsph ") + capsph::version_string() + " (" + capsph::git_description() +
-         ", Kokkos " + capsph::compat::kokkos_version_string() + ")";
+         ", Kokkos " + capsph::compat::kokkos_version_string() +
+         ", backends: " + capsph::available_backends_text() + ")";
+}
+
+// What --backend accepts in this build; the first is the default.
+std::string backend_help() {
+  return "Kokkos backend: " + capsph::available_backends_text() + " (default: " +
+         capsph::backend_name(capsph::available_backends().front()) + ")";
 }
 
 // Kokkos for the duration of a command; finalised on every exit path, exceptions included.
@@ -134,6 +141,14 @@ int main(int argc, char** argv) {
   CLI::App app{"capsph: capillary and wetting physics with smoothed particle hydrodynamics"};
   app.footer(exit_code_text);
   app.set_version_flag("--version", version_text());
+  app.add_flag_callback(
+      "--backends",
+      [] {
+        for (capsph::Backend b : capsph::available_backends())
+          std::cout << capsph::backend_name(b) << "\n";
+        throw CLI::Success();
+      },
+      "list the backends of this build, one a line, the default first");
   app.require_subcommand(1);
 
   RunArguments run;
@@ -143,7 +158,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out, "output directory (default: output/<scene name>)");
   run_cmd->add_option("--set", run.overrides, "override a scene key: --set time.end=0.5")
       ->take_all();
-  run_cmd->add_option("--backend", run.backend, "Kokkos backend: openmp (default) or serial");
+  run_cmd->add_option("--backend", run.backend, backend_help());
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: OMP_NUM_THREADS)")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
@@ -176,7 +191,7 @@ int main(int argc, char** argv) {
   calibrate_cmd->add_option("--set", calibrate.overrides, "override a scene key")->take_all();
   calibrate_cmd->add_option("--out", calibrate.out,
                             "calibration file (default output/calibration/<scene>.toml)");
-  calibrate_cmd->add_option("--backend", calibrate_backend, "openmp (default) or serial");
+  calibrate_cmd->add_option("--backend", calibrate_backend, backend_help());
   calibrate_cmd->add_option("--threads", calibrate_threads, "OpenMP threads")
       ->check(CLI::NonNegativeNumber);
   calibrate_cmd->add_flag("--force", calibrate.force, "recompute even if the file matches");
@@ -202,7 +217,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   study_cmd->add_option("--threads", study.threads, "threads per run (default: the study file's, 1)")
       ->check(CLI::PositiveNumber);
-  study_cmd->add_option("--backend", study.backend, "backend of every run: openmp or serial");
+  study_cmd->add_option("--backend", study.backend, "backend of every run: " + capsph::available_backends_text());
   study_cmd->add_flag("--force", study.force, "rerun even the runs whose output matches");
   study_cmd->add_flag("--no-figures", study.no_figures, "do not run scripts/figures_study.py");
   study_cmd->add_flag("--check", study.check,

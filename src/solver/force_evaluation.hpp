@@ -6,6 +6,7 @@
 // pointer called every step, so unused terms cost nothing inside the loops. S is the arithmetic
 // of the pair sums; force_selection_double.cpp and force_selection_float.cpp instantiate one
 // each (force_selection.hpp declares them), so the two compile in parallel.
+#include "core/execution_spaces.hpp"
 #include "density/symmetric_density.hpp"
 #include "eos/tait.hpp"
 #include "forces/capillary_forces.hpp"
@@ -163,21 +164,19 @@ ForceEvaluation<typename ExecSpace::memory_space> select_force_evaluation_in(
   });
 }
 
-// Explicit instantiations of the selections for pair arithmetic S on every enabled backend
-// (force_selection_double.cpp, force_selection_float.cpp).
+// Explicit instantiations of the selections for pair arithmetic S (double or float) on every
+// backend of the build (core/execution_spaces.hpp; force_selection_double.cpp,
+// force_selection_float.cpp).
 #define CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Space, S)                                    \
   template ForceEvaluation<Space::memory_space> select_force_evaluation_in<Space, S>(     \
       const ForceParameters&);                                                           \
   template ForceEvaluation<Space::memory_space> select_capillary_evaluation_in<Space, S>( \
       const ForceParameters&);
-#if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)
-#define CAPSPH_INSTANTIATE_FORCE_SELECTIONS(S)               \
-  CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Kokkos::Serial, S) \
-  CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Kokkos::OpenMP, S)
-#elif defined(KOKKOS_ENABLE_OPENMP)
-#define CAPSPH_INSTANTIATE_FORCE_SELECTIONS(S) CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Kokkos::OpenMP, S)
-#else
-#define CAPSPH_INSTANTIATE_FORCE_SELECTIONS(S) CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Kokkos::Serial, S)
-#endif
+#define CAPSPH_INSTANTIATE_FORCE_SELECTION_double(Space) \
+  CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Space, double)
+#define CAPSPH_INSTANTIATE_FORCE_SELECTION_float(Space) \
+  CAPSPH_INSTANTIATE_FORCE_SELECTION_ON(Space, float)
+#define CAPSPH_INSTANTIATE_FORCE_SELECTIONS(S) \
+  CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_INSTANTIATE_FORCE_SELECTION_##S)
 
 }  // namespace capsph

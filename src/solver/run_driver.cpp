@@ -1,5 +1,6 @@
 #include "solver/run_driver.hpp"
 
+#include "core/execution_spaces.hpp"
 #include "output/atomic_file.hpp"
 #include "output/snapshot_writer.hpp"
 #include "output/time_series_writer.hpp"
@@ -295,16 +296,9 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
 }  // namespace
 
 RunResult run_scene(const Scene& scene, const RunOptions& options, std::ostream& log) {
-  switch (options.backend) {
-#ifdef KOKKOS_ENABLE_OPENMP
-    case Backend::openmp: return run_on<Kokkos::OpenMP>(scene, options, log);
-#endif
-#ifdef KOKKOS_ENABLE_SERIAL
-    case Backend::serial: return run_on<Kokkos::Serial>(scene, options, log);
-#endif
-    default: break;
-  }
-  throw std::runtime_error("backend " + backend_name(options.backend) + " is not in this build");
+  return with_execution_space(options.backend, [&](auto space) {
+    return run_on<typename decltype(space)::type>(scene, options, log);
+  });
 }
 
 void print_summary(const RunSummary& s, const std::string& output_dir, std::ostream& out) {

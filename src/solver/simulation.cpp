@@ -1,7 +1,8 @@
 // Simulation<ExecSpace>: set-up, the step, time-step control and the first diagnosis.
-// Instantiated for every host backend compiled into Kokkos (end of file).
+// Instantiated for every backend of the build (core/execution_spaces.hpp; end of file).
 #include "solver/simulation.hpp"
 
+#include "core/execution_spaces.hpp"
 #include "forces/pair_force_shapes.hpp"
 #include "integration/leapfrog.hpp"
 #include "solver/force_selection.hpp"
@@ -340,11 +341,7 @@ void Simulation<ExecSpace>::diagnose_nonfinite() const {
   throw DivergenceError(msg.str());
 }
 
-#ifdef KOKKOS_ENABLE_SERIAL
-template class Simulation<Kokkos::Serial>;
-#endif
-#ifdef KOKKOS_ENABLE_OPENMP
-template class Simulation<Kokkos::OpenMP>;
-#endif
+#define CAPSPH_INSTANTIATE_SIMULATION(Space) template class Simulation<Space>;
+CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_INSTANTIATE_SIMULATION)
 
 }  // namespace capsph
