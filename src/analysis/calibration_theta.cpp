@@ -1,6 +1,7 @@
 #include "analysis/calibration_theta.hpp"
 
 #include "analysis/liquid_field.hpp"
+#include "core/execution_spaces.hpp"
 #include "output/profiling_region.hpp"
 #include "scene/particle_builder.hpp"
 #include "solver/simulation.hpp"
@@ -94,6 +95,25 @@ Real std_of(const std::vector<Real>& v) {
   return std::sqrt(s / static_cast<Real>(v.size() - 1));
 }
 
+// Lowest y of a fluid particle, reduced where the state lives (no host copy every step).
+template <class MemorySpace>
+struct LowestFluid {
+  Kokkos::View<const Real*, MemorySpace> y;
+  Kokkos::View<const int*, MemorySpace> kind;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, Real& lowest) const {
+    if (kind(i) == static_cast<int>(ParticleKind::fluid) && y(i) < lowest) lowest = y(i);
+  }
+};
+
+template <class ExecSpace>
+Real lowest_fluid_y(const ParticleState<typename ExecSpace::memory_space>& s) {
+  Real lowest = 0;
+  Kokkos::parallel_reduce("capsph::lowest_fluid", Kokkos::RangePolicy<ExecSpace>(0, s.size()),
+                          LowestFluid<typename ExecSpace::memory_space>{s.y, s.kind},
+                          Kokkos::Min<Real>(lowest));
+  return lowest;
+}
+
 // One sessile run from `start` at liquid-solid strength ratio * s_ll.
 template <class ExecSpace>
 SessileRun run_sessile(const Scene& base, const Pair& pair, Real ratio, ThetaBranch start,
@@ -125,18 +145,12 @@ SessileRun run_sessile(const Scene& base, const Pair& pair, Real ratio, ThetaBra
   run.strength = ratio * s_ll;
   run.min_fluid_y = 1e300;
   std::vector<Real> t, left, right, fitted, cap;
-  auto lowest_fluid = [&](const ParticleState<Kokkos::HostSpace>& st) {
-    for (std::size_t i = 0; i < st.size(); ++i)
-      if (st.kind(i) == static_cast<int>(ParticleKind::fluid))
-        run.min_fluid_y = std::fmin(run.min_fluid_y, st.y(i));
-  };
   std::size_t first = 0;  // first sample inside the steady window
   Real next = 0;
   while (true) {
-    const ParticleState<Kokkos::HostSpace> host = sim.host_state();
-    lowest_fluid(host);
+    run.min_fluid_y = std::fmin(run.min_fluid_y, lowest_fluid_y<ExecSpace>(sim.state()));
     if (sim.time() >= next - 1e-12 * settings.sample_interval) {
-      const SessileAngle a = measure_sessile_angle(host, s, wall, window);
+      const SessileAngle a = measure_sessile_angle(sim.host_state(), s, wall, window);
       t.push_back(sim.time());
       left.push_back(a.left);
       right.push_back(a.right);
@@ -333,14 +347,10 @@ ThetaCalibration calibrate_contact_angle(const Scene& scene,
   return cal;
 }
 
-#ifdef KOKKOS_ENABLE_SERIAL
-template ThetaCalibration calibrate_contact_angle<Kokkos::Serial>(const Scene&,
-                                                                  const ThetaCalibrationSettings&);
-#endif
-#ifdef KOKKOS_ENABLE_OPENMP
-template ThetaCalibration calibrate_contact_angle<Kokkos::OpenMP>(const Scene&,
-                                                                  const ThetaCalibrationSettings&);
-#endif
+#define CAPSPH_INSTANTIATE_THETA_CALIBRATION(Space)                    \
+  template ThetaCalibration calibrate_contact_angle<Space>(const Scene&, \
+                                                           const ThetaCalibrationSettings&);
+CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_INSTANTIATE_THETA_CALIBRATION)
 
 Real ratio_for_contact_angle(const ThetaCalibration& cal, Real degrees, ThetaBranch branch) {
   const std::string where = (cal.file.empty() ? std::string("the calibration") : cal.file) + ": ";
