@@ -22,7 +22,7 @@ struct AssignCellKeys {
     if (!grid.inside(xi, yi)) ++outside;
     const int key = (xi == xi && yi == yi) ? grid.cell_of(xi, yi) : 0;
     keys(i) = key;
-    Kokkos::atomic_increment(&count(key));
+    Kokkos::atomic_add(&count(key), 1);  // atomic_increment is deprecated in Kokkos 4
   }
 };
 
