@@ -1,5 +1,6 @@
-# GoogleTest suite. Every binary is registered three times: on the Serial backend, and on the
-# OpenMP backend with 1 and with 2 threads; typed tests select their backend by name.
+# GoogleTest suite. Every binary is registered once per backend: on Serial, on OpenMP with 1 and
+# with 2 threads, and on Cuda in a CUDA build; typed tests select their backend by name (the
+# .serial entry also runs the tests that take no backend).
 find_package(GTest REQUIRED)
 
 add_library(capsph_test_main OBJECT support/test_main.cpp)
@@ -11,7 +12,7 @@ function(capsph_add_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   capsph_set_warnings(${name})
   set(env "OMP_PROC_BIND=false")
-  add_test(NAME ${name}.serial COMMAND ${name} --gtest_filter=-*/OpenMP.*)
+  add_test(NAME ${name}.serial COMMAND ${name} --gtest_filter=-*/OpenMP.*:*/Cuda.*)
   set_tests_properties(${name}.serial PROPERTIES ENVIRONMENT "${env};OMP_NUM_THREADS=1")
   if(CAPSPH_HAVE_OPENMP)
     foreach(threads 1 2)
@@ -19,6 +20,9 @@ function(capsph_add_test name)
       set_tests_properties(${name}.openmp${threads} PROPERTIES
         ENVIRONMENT "${env};OMP_NUM_THREADS=${threads}" PROCESSORS ${threads})
     endforeach()
+  endif()
+  if(CAPSPH_HAVE_CUDA)
+    add_test(NAME ${name}.cuda COMMAND ${name} --gtest_filter=*/Cuda.*)
   endif()
 endfunction()
 
@@ -55,6 +59,11 @@ add_test(NAME cli.diverge
                  "domain.max=[4.2, 5.0]" time.dt=0.01)
 set_tests_properties(cli.interrupt_restart cli.diverge PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 set_tests_properties(cli.interrupt_restart PROPERTIES TIMEOUT 180)
+# The build's backends: --backends, --version, a run on each, an unknown one refused.
+add_test(NAME cli.backends
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/backends.sh $<TARGET_FILE:capsph>
+                 ${CMAKE_SOURCE_DIR}/cases/default.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_backends)
+set_tests_properties(cli.backends PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 add_test(NAME cli.bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:capsph>
                  ${CMAKE_CURRENT_SOURCE_DIR}/scene/malformed ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)

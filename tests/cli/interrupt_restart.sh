@@ -38,13 +38,18 @@ wait_started() {
   done
 }
 
+# Every other round on the Serial backend: a restart may change backend and threads. When the
+# default backend is a GPU, whose last bits differ from the host's (docs/cuda.md), every round
+# stays on it.
+alternate=serial
+[ "$("$capsph" --backends | head -1)" = cuda ] && alternate=cuda
+
 kills=0 completed=no restarting=no round=0
 while [ $kills -lt "$max_kills" ] && [ $completed = no ]; do
   round=$((round + 1))
   args=(--out "$run")
   [ $restarting = yes ] && args=(--restart "$run")
-  # Every other round on the Serial backend: a restart may change backend and threads.
-  [ $((round % 2)) -eq 0 ] && args+=(--backend serial)
+  [ $((round % 2)) -eq 0 ] && args+=(--backend "$alternate")
   "$capsph" run "$scene" "${args[@]}" --quiet --checkpoint-every 0.02 "$@" >"$work/log" 2>&1 &
   pid=$!
   wait_started $pid $restarting

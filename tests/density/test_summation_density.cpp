@@ -51,6 +51,13 @@ ParticleState<MemorySpace> make_state(const Particles& p) {
 
 enum class Loop { gather, symmetric };
 
+// The loops a backend runs: the symmetric sweep runs on CPU threads only.
+template <class ExecSpace>
+std::vector<Loop> loops_on() {
+  if (capsph::testing::runs_on_host<ExecSpace>) return {Loop::gather, Loop::symmetric};
+  return {Loop::gather};
+}
+
 // rho of every particle, by the cell list on ExecSpace with cells of support / rows_per_support
 // high and support / columns_per_support wide, in the original particle order.
 template <class ExecSpace, class Kernel>
@@ -66,10 +73,10 @@ std::vector<double> cell_list_density(const Kernel& w, const Particles& p, const
   const CellListReport report = list.build(grid, state);
   EXPECT_EQ(report.outside_count, 0);
   list.reorder(state);  // the density kernel reads the state in cell order
-  if (loop == Loop::symmetric)
-    compute_symmetric_density<ExecSpace>(w, list.view(), state);
-  else
-    compute_summation_density<ExecSpace>(w, list.view(), state);
+  if constexpr (capsph::testing::runs_on_host<ExecSpace>) {
+    if (loop == Loop::symmetric) compute_symmetric_density<ExecSpace>(w, list.view(), state);
+  }
+  if (loop == Loop::gather) compute_summation_density<ExecSpace>(w, list.view(), state);
   const auto host = create_host_copy(state);  // fences
   std::vector<double> rho(host.size());
   for (std::size_t k = 0; k < host.size(); ++k) rho[host.id(k)] = host.rho(k);
@@ -123,7 +130,7 @@ void check_brute_force(const Kernel& w, double spacing) {
     // solver's shape); by the gather loop and by the symmetric sweep.
     for (const int rows : {1, 2, 3})
       for (const int columns : {rows, 4 * rows})
-        for (const Loop loop : {Loop::gather, Loop::symmetric}) {
+        for (const Loop loop : loops_on<ExecSpace>()) {
           SCOPED_TRACE(std::to_string(rows) + " rows and " + std::to_string(columns) +
                        " columns per support, " + (loop == Loop::gather ? "gather" : "symmetric"));
           const auto rho = cell_list_density<ExecSpace>(w, p, geo, rows, loop, columns);
@@ -148,18 +155,21 @@ TYPED_TEST(SummationDensityTest, MatchesBruteForce) {
 }
 
 // The pair loop visits neighbours in an order fixed by the cell list, so the sums are bitwise the
-// same on every backend and thread count.
+// same on every host backend and thread count, and run to run on a GPU
+// (support/backends.hpp: BitwiseReference).
 TYPED_TEST(SummationDensityTest, BitwiseTheSameAsOnSerial) {
+  using Reference = capsph::testing::BitwiseReference<TypeParam>;
   std::mt19937 rng(37);
   const double spacing = 0.02;
   const GaussianKernel w(1.3 * spacing);
   for (const bool periodic : {false, true}) {
     const Geometry geo{Box{0.0, 0.0, 1.0, 1.0}, periodic, false};
     const Particles p = jittered_lattice(geo.box, spacing, rng);
-    EXPECT_EQ(cell_list_density<TypeParam>(w, p, geo),
-              cell_list_density<Kokkos::Serial>(w, p, geo));
-    EXPECT_EQ(cell_list_density<TypeParam>(w, p, geo, 2, Loop::symmetric, 8),
-              cell_list_density<Kokkos::Serial>(w, p, geo, 2, Loop::symmetric, 8));
+    EXPECT_EQ(cell_list_density<TypeParam>(w, p, geo), cell_list_density<Reference>(w, p, geo));
+    if constexpr (capsph::testing::runs_on_host<TypeParam>) {
+      EXPECT_EQ(cell_list_density<TypeParam>(w, p, geo, 2, Loop::symmetric, 8),
+                cell_list_density<Reference>(w, p, geo, 2, Loop::symmetric, 8));
+    }
   }
 }
 
@@ -188,7 +198,7 @@ void check_lattice(const Kernel& w, double spacing, int side, double rho0, bool 
       const double rx = a * spacing, ry = b * spacing, r2 = rx * rx + ry * ry;
       if (r2 < w.support() * w.support()) lattice_sum += spacing * spacing * w.value(std::sqrt(r2));
     }
-  for (const Loop loop : {Loop::gather, Loop::symmetric}) {
+  for (const Loop loop : loops_on<ExecSpace>()) {
     SCOPED_TRACE(loop == Loop::gather ? "gather" : "symmetric");
     const auto rho = cell_list_density<ExecSpace>(w, p, geo, 2, loop, 8);
     int interior = 0, failures = 0;

@@ -162,7 +162,8 @@ void check_against_gather(const char* name, const double relative_tolerance) {
 
 template <class ExecSpace>
 class SymmetricFluidForcesTest : public ::testing::Test {};
-TYPED_TEST_SUITE(SymmetricFluidForcesTest, capsph::testing::Backends,
+// The sweep runs on CPU threads only (a GPU runs the gather loop).
+TYPED_TEST_SUITE(SymmetricFluidForcesTest, capsph::testing::HostBackends,
                  capsph::testing::BackendName);
 
 constexpr double double_tolerance = 1e-11, float_tolerance = 3e-4;  // see the header

@@ -245,10 +245,13 @@ TEST(RunRecord, IsValidTomlWithExactMetadataAndSummary) {
   const toml::value record = toml::parse(path.string());
   visit_run_info(info, [&](const char* key, const auto& value) {
     using T = std::decay_t<decltype(value)>;
-    if constexpr (std::is_same_v<T, std::string>)
+    // Braces: nvcc's front end does not take a gtest assertion as the bare body of an
+    // if constexpr inside a generic lambda.
+    if constexpr (std::is_same_v<T, std::string>) {
       EXPECT_EQ(toml::find<std::string>(record, "run", key), value) << key;
-    else
+    } else {
       EXPECT_EQ(toml::find<int>(record, "run", key), value) << key;
+    }
   });
   const toml::value& s = toml::find(record, "summary");
   EXPECT_EQ(toml::find<std::string>(s, "status"), "completed");

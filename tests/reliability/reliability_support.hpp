@@ -2,7 +2,7 @@
 // Shared pieces of the reliability tests: the small dam break, a temporary directory and a
 // bitwise comparison of particle states.
 #include "support/temp_dir.hpp"
-#include "core/backend.hpp"
+#include "core/execution_spaces.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_reader.hpp"
 #include "state/particle_state.hpp"
@@ -28,14 +28,6 @@ inline Scene small_dam_break(const std::vector<std::string>& extra = {}) {
                                      "domain.max=[4.2, 5.0]"};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   return read_scene(case_path("dam_break.toml"), overrides);
-}
-
-template <class ExecSpace>
-Backend backend_of() {
-#ifdef KOKKOS_ENABLE_OPENMP
-  if constexpr (std::is_same_v<ExecSpace, Kokkos::OpenMP>) return Backend::openmp;
-#endif
-  return Backend::serial;
 }
 
 

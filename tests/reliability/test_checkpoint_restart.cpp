@@ -40,7 +40,8 @@ Finished finish(Simulation<ExecSpace>& sim, long until_step) {
 
 // n steps without interruption against k steps, a checkpoint file, and n - k steps from it.
 // k = 37, 40 and 43: any step (the particles are reordered at every step). The uninterrupted
-// run is checked against Serial too (the restarted halves then equal Serial).
+// run is checked against Serial too (the restarted halves then equal Serial); on a GPU against a
+// second GPU run (support/backends.hpp: BitwiseReference).
 TYPED_TEST(CheckpointRestartTest, RestartedRunIsBitwiseTheUninterruptedOne) {
   const Scene scene = small_dam_break();
   const long n = 80;
@@ -60,7 +61,7 @@ TYPED_TEST(CheckpointRestartTest, RestartedRunIsBitwiseTheUninterruptedOne) {
   }
   const Finished reference = finish(uninterrupted, n);
   {
-    Simulation<Kokkos::Serial> serial(scene, build_particles(scene));
+    Simulation<BitwiseReference<TypeParam>> serial(scene, build_particles(scene));
     EXPECT_EQ(count_bitwise_differences(finish(serial, n).state, reference.state), 0u);
   }
 

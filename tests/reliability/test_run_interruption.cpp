@@ -37,6 +37,22 @@ RunOptions options_for(const fs::path& dir, Backend backend) {
   return o;
 }
 
+// The backend the uninterrupted reference runs on: Serial, whose results the host backends
+// equal bit for bit, or on a GPU the GPU itself (support/backends.hpp: BitwiseReference).
+template <class ExecSpace>
+Backend reference_backend() {
+  return backend_of<BitwiseReference<ExecSpace>>();
+}
+
+// A host backend of this build other than `backend`, or `backend` if there is none (on a GPU:
+// the GPU, whose last bits differ from the host's).
+Backend other_backend_with_the_same_bits(const Backend backend) {
+  if (backend == Backend::cuda) return backend;
+  for (const Backend b : available_backends())
+    if (b != backend && b != Backend::cuda) return b;
+  return backend;
+}
+
 // A stop request on the n-th poll (the driver polls once before every step).
 std::function<int()> stop_on_poll(int n, int signal_number) {
   auto polls = std::make_shared<int>(0);
@@ -77,7 +93,8 @@ TYPED_TEST(RunInterruptionTest, StoppedTwiceAndRestartedEqualsUninterrupted) {
   TempDir dir;
   const fs::path reference = dir.path() / "reference", stopped = dir.path() / "stopped";
   std::ostringstream log;
-  const RunResult full = run_scene(scene, options_for(reference, Backend::serial), log);
+  const RunResult full =
+      run_scene(scene, options_for(reference, reference_backend<TypeParam>()), log);
   ASSERT_EQ(full.end, RunEnd::completed) << full.summary.status;
   ASSERT_GT(full.summary.steps, 100);
 
@@ -100,9 +117,8 @@ TYPED_TEST(RunInterruptionTest, StoppedTwiceAndRestartedEqualsUninterrupted) {
   EXPECT_EQ(r2.signal, SIGINT);
   EXPECT_EQ(r2.summary.steps, 59 + 32);
 
-  // The last part on the other backend: restarts need not keep the backend.
-  RunOptions third = options_for(stopped, backend == Backend::serial ? available_backends().front()
-                                                                     : Backend::serial);
+  // The last part on another backend: restarts need not keep the backend.
+  RunOptions third = options_for(stopped, other_backend_with_the_same_bits(backend));
   third.restart = true;
   const RunResult r3 = run_scene(scene, third, log);
   ASSERT_EQ(r3.end, RunEnd::completed) << r3.summary.status;
@@ -115,7 +131,7 @@ TYPED_TEST(RunInterruptionTest, KilledAfterAPeriodicCheckpointContinuesFromIt) {
   TempDir dir;
   const fs::path reference = dir.path() / "reference", killed = dir.path() / "killed";
   std::ostringstream log;
-  ASSERT_EQ(run_scene(scene, options_for(reference, Backend::serial), log).end,
+  ASSERT_EQ(run_scene(scene, options_for(reference, reference_backend<TypeParam>()), log).end,
             RunEnd::completed);
 
   // Keep the periodic checkpoint as it is at the 100th step; then finish the run, and put the

@@ -129,11 +129,11 @@ TYPED_TEST(SmoothingKernelTest, LatticeBoundIsSharp) {
   check(WendlandC2Kernel(1.5), 0.0);
 }
 
-template <class Kernel>
+template <class Kernel, class MemorySpace>
 struct GradientPair {
   Kernel w;
-  Kokkos::View<double* [4]> out;
-  Kokkos::View<double* [2]> r;
+  Kokkos::View<double* [4], MemorySpace> out;
+  Kokkos::View<double* [2], MemorySpace> r;
   KOKKOS_INLINE_FUNCTION void operator()(const int k) const {
     const double rx = r(k, 0), ry = r(k, 1);
     const double fi = w.gradient_factor(math::sqrt(rx * rx + ry * ry));
@@ -149,8 +149,9 @@ template <class ExecSpace, class Kernel>
 void check_gradient() {
   const Kernel w(1.3);
   const int n = 2000;
-  Kokkos::View<double* [2]> r("r", n);
-  Kokkos::View<double* [4]> out("out", n);
+  using Space = typename ExecSpace::memory_space;
+  Kokkos::View<double* [2], Space> r("r", n);
+  Kokkos::View<double* [4], Space> out("out", n);
   auto rh = Kokkos::create_mirror_view(r);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-w.support(), w.support());
@@ -159,7 +160,7 @@ void check_gradient() {
     rh(k, 1) = u(rng);
   }
   Kokkos::deep_copy(r, rh);
-  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n), GradientPair<Kernel>{w, out, r});
+  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n), GradientPair<Kernel, Space>{w, out, r});
   auto oh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), out);
   double max_slope = 0;
   for (double q = 0; q < Kernel::support_factor; q += 1e-3)

@@ -16,6 +16,16 @@ using namespace capsph;
 
 template <class ExecSpace>
 class ConservationTest : public ::testing::Test {};
+
+// v -> -v for every particle (a functor: a test body cannot hold a device lambda).
+template <class MemorySpace>
+struct NegateVelocities {
+  Kokkos::View<Real*, MemorySpace> vx, vy;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    vx(i) = -vx(i);
+    vy(i) = -vy(i);
+  }
+};
 TYPED_TEST_SUITE(ConservationTest, capsph::testing::Backends, capsph::testing::BackendName);
 
 // Total linear momentum: every pair force is antisymmetric bit for bit, so only the summation
@@ -62,10 +72,8 @@ TYPED_TEST(ConservationTest, LeapfrogIsReversible) {
   const int steps = 200;
   for (int k = 0; k < steps; ++k) sim.step();
   auto& s = sim.state();
-  Kokkos::parallel_for(Kokkos::RangePolicy<TypeParam>(0, s.size()), KOKKOS_LAMBDA(const int i) {
-    s.vx(i) = -s.vx(i);
-    s.vy(i) = -s.vy(i);
-  });
+  Kokkos::parallel_for(Kokkos::RangePolicy<TypeParam>(0, s.size()),
+                       NegateVelocities<typename TypeParam::memory_space>{s.vx, s.vy});
   for (int k = 0; k < steps; ++k) sim.step();
   auto back = sim.host_state();
   std::map<int, std::pair<double, double>> start;

@@ -1,7 +1,9 @@
-// Gather-style kernels (each particle sums its own neighbours, no atomics in any sum) and a
-// cell list ordered independently of thread timing make runs bitwise identical on every backend
-// and thread count. ctest runs this binary on OpenMP with 1 and with 2 threads; each run is
-// compared with Serial, so Serial == OpenMP(1) == OpenMP(2) bit for bit.
+// Sums in an order fixed by the cell list (no atomics in any sum) and a cell list ordered
+// independently of thread timing make runs bitwise identical on every host backend and thread
+// count. ctest runs this binary on OpenMP with 1 and with 2 threads; each run is compared with
+// Serial, so Serial == OpenMP(1) == OpenMP(2) bit for bit. On a GPU (ctest's .cuda entry) a run
+// is compared with a second GPU run: bitwise reproducible run to run, not equal to Serial's bits
+// (support/backends.hpp: BitwiseReference; docs/cuda.md).
 #include "scene/particle_builder.hpp"
 #include "scene/scene_reader.hpp"
 #include "solver/simulation.hpp"
@@ -37,7 +39,8 @@ ParticleState<Kokkos::HostSpace> run_dam_break(int steps, const char* precision 
 template <class ExecSpace>
 void expect_bitwise_identical_to_serial(const char* precision) {
   const int steps = 150;
-  const auto reference = run_dam_break<Kokkos::Serial>(steps, precision);
+  const auto reference =
+      run_dam_break<capsph::testing::BitwiseReference<ExecSpace>>(steps, precision);
   const auto result = run_dam_break<ExecSpace>(steps, precision);
   ASSERT_EQ(result.size(), reference.size());
   std::size_t mismatches = 0;
