@@ -26,6 +26,7 @@ void summation_density(benchmark::State& st) {
 }
 
 void summation_density_symmetric(benchmark::State& st) {
+  if (skipped_off_cpu_threads(st)) return;
   run_density(st, [](Lattice& lat) {
     compute_symmetric_density<Exec>(lat.kernel, lat.cells.view(), lat.state);
   });

@@ -72,6 +72,7 @@ void fluid_forces_artificial_float(benchmark::State& st) {
 }
 // The symmetric row sweep of the same pass (the solver's loop on CPU threads).
 void fluid_forces_artificial_symmetric(benchmark::State& st) {
+  if (skipped_off_cpu_threads(st)) return;
   run_fluid_forces<ArtificialViscosity, Real, true>(st, fluid_parameters(true, false));
 }
 void fluid_forces_artificial_laminar(benchmark::State& st) {

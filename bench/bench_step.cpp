@@ -8,6 +8,10 @@
 // (discretisation.precision, core/precision.hpp). dam_break_step/morris: the configuration of
 // issue 6's target (and of LAMMPS's sph/taitwater/morris): Morris laminar viscosity with water's
 // mu = 1e-3 Pa s and no-slip walls instead of the artificial viscosity, in double.
+// tube_step: one step of cases/tube_quick.toml (L0 = 50 um, the spline pair force over 6 L0,
+// repulsive walls, interfacial and Morris viscosity) with its column widened and heightened to
+// about N particles at the case's own spacing, so the work per particle stays the case's.
+// On a GPU the sizes go on to 4e6 (docs/cuda.md).
 #include "lattice_setup.hpp"
 #include "scene/particle_builder.hpp"
 #include "scene/scene_reader.hpp"
@@ -16,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -43,14 +48,16 @@ Scene dam_break_scene(const int count, const std::string& precision,
   return read_scene(std::string(CAPSPH_CASES_DIR) + "/dam_break.toml", overrides);
 }
 
-void dam_break_step_of(benchmark::State& st, const Scene& scene) {
+// Times Simulation::step of `scene` from t = 0.
+void scene_step(benchmark::State& st, const Scene& scene) {
   Simulation<Exec> sim(scene, build_particles(scene));
   run_timed(st, [&] { sim.step(); });
 
   // Pair evaluations of a step: one density pass (every i, i = j included) and one force pass
-  // (fluid i), counted on a copy of the final state with a cell list of the solver's grid
-  // (simulation.cpp: cells half a support high, a quarter wide), reordered once so that it holds
-  // the reorder scratch the solver's list holds (bytes/particle).
+  // (fluid i) within the SPH support (a tube's capillary loop, 6 L0, is not counted), counted on
+  // a copy of the final state with a cell list of the solver's grid (simulation.cpp: cells half a
+  // support high, a quarter wide), reordered once so that it holds the reorder scratch the
+  // solver's list holds (bytes/particle).
   const Real support = smoothing_support_factor(scene.kernel) * scene.smoothing_length();
   ParticleState<Space> state;
   deep_copy_state(state, sim.state());
@@ -65,23 +72,50 @@ void dam_break_step_of(benchmark::State& st, const Scene& scene) {
 }
 
 void dam_break_step_in(benchmark::State& st, const std::string& precision) {
-  dam_break_step_of(st, dam_break_scene(static_cast<int>(st.range(0)), precision));
+  scene_step(st, dam_break_scene(static_cast<int>(st.range(0)), precision));
 }
 
 void dam_break_step(benchmark::State& st) { dam_break_step_in(st, "double"); }
 
-// The lattice sizes and the case's own, 23 018 particles (L0 = 0.01 m: issue 6's comparison).
-void dam_break_sizes(benchmark::internal::Benchmark* b) {
+// The lattice sizes (1e3 ... 1e6) and, on a GPU, 4e6.
+void step_sizes(benchmark::internal::Benchmark* b) {
   lattice_sizes(b);
+  if constexpr (!std::is_same_v<Space, Kokkos::HostSpace>) b->Arg(4000000);
+}
+
+// The step sizes and the case's own, 23 018 particles (L0 = 0.01 m: issue 6's comparison).
+void dam_break_sizes(benchmark::internal::Benchmark* b) {
+  step_sizes(b);
   b->Arg(23018);
 }
 
 void dam_break_step_morris(benchmark::State& st) {
-  dam_break_step_of(st, dam_break_scene(static_cast<int>(st.range(0)), "double",
-                                        {"physics.artificial_viscosity.alpha=0",
-                                         "physics.laminar_viscosity=true",
-                                         "material.water.viscosity=1e-3",
-                                         "material.wall.viscosity=1e-3"}));
+  scene_step(st, dam_break_scene(static_cast<int>(st.range(0)), "double",
+                                 {"physics.artificial_viscosity.alpha=0",
+                                  "physics.laminar_viscosity=true",
+                                  "material.water.viscosity=1e-3",
+                                  "material.wall.viscosity=1e-3"}));
+}
+
+// The quick tube with a column of about N particles: 24 x 36 columns and rows scaled by
+// sqrt(N / 864); the substrate, the walls (6 layers), their headroom above the liquid and the
+// domain's margins keep the case's sizes around it.
+Scene tube_scene(const int count) {
+  const double spacing = 5e-5, scale = std::sqrt(count / 864.0);
+  const double width = std::round(24 * scale) * spacing, height = std::round(36 * scale) * spacing;
+  auto pair = [](const double a, const double b) {
+    return "[" + number(a) + ", " + number(b) + "]";
+  };
+  return read_scene(std::string(CAPSPH_CASES_DIR) + "/tube_quick.toml",
+                    {"block.column.max=" + pair(width, height),
+                     "block.substrate.max=" + pair(width, 0),
+                     "wall.tube.max=" + pair(width, height + 1.2e-3),
+                     "domain.max=" + pair(width + 0.35e-3, height + 1.4e-3),
+                     "contact_angle.right.wall_point=" + pair(width, 0)});
+}
+
+void tube_step(benchmark::State& st) {
+  scene_step(st, tube_scene(static_cast<int>(st.range(0))));
 }
 
 }  // namespace
@@ -90,3 +124,4 @@ BENCHMARK(dam_break_step)->Apply(dam_break_sizes);
 BENCHMARK(dam_break_step_morris)->Apply(dam_break_sizes);
 BENCHMARK_CAPTURE(dam_break_step_in, mixed, std::string("mixed"))->Apply(dam_break_sizes);
 BENCHMARK_CAPTURE(dam_break_step_in, float, std::string("float"))->Apply(dam_break_sizes);
+BENCHMARK(tube_step)->Apply(step_sizes);

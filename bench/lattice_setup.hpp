@@ -10,12 +10,21 @@
 
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace capsph::bench {
 
 using Exec = Kokkos::DefaultExecutionSpace;
 using Space = Exec::memory_space;
+
+// The symmetric row sweeps run on CPU threads only (a GPU runs the gather loops): on a GPU their
+// benchmarks skip with this message (call before the timed loop; true: skipped).
+inline bool skipped_off_cpu_threads(benchmark::State& st) {
+  if (std::is_same_v<Space, Kokkos::HostSpace>) return false;
+  st.SkipWithError("the symmetric row sweeps run on CPU threads only");
+  return true;
+}
 
 constexpr Real lattice_spacing = 1e-3;  // L0 (m)
 constexpr Real rest_density = 1000;     // kg/m^3

@@ -217,7 +217,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   study_cmd->add_option("--threads", study.threads, "threads per run (default: the study file's, 1)")
       ->check(CLI::PositiveNumber);
-  study_cmd->add_option("--backend", study.backend, "backend of every run: " + capsph::available_backends_text());
+  study_cmd->add_option("--backend", study.backend,
+                        "backend of every run: " + capsph::available_backends_text());
   study_cmd->add_flag("--force", study.force, "rerun even the runs whose output matches");
   study_cmd->add_flag("--no-figures", study.no_figures, "do not run scripts/figures_study.py");
   study_cmd->add_flag("--check", study.check,

@@ -55,8 +55,8 @@ decltype(auto) with_execution_space(const Backend backend, F&& f) {
 #endif
     default: break;
   }
-  throw std::invalid_argument("backend " + backend_name(backend) + " is not in this build (it has " +
-                              available_backends_text() + ")");
+  throw std::invalid_argument("backend " + backend_name(backend) +
+                              " is not in this build (it has " + available_backends_text() + ")");
 }
 
 // The backend an execution space belongs to.

@@ -32,8 +32,8 @@ using BitwiseReference = std::conditional_t<runs_on_host<ExecSpace>, Kokkos::Ser
 
 namespace detail {
 #define CAPSPH_TEST_SPACE_TUPLE(Space) std::tuple<Space>{},
-using AllSpaces =
-    decltype(std::tuple_cat(CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_TEST_SPACE_TUPLE) std::tuple<>{}));
+using AllSpaces = decltype(std::tuple_cat(
+    CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_TEST_SPACE_TUPLE) std::tuple<>{}));
 #undef CAPSPH_TEST_SPACE_TUPLE
 template <class... Spaces>
 auto host_only(std::tuple<Spaces...>)
