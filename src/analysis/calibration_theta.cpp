@@ -2,6 +2,7 @@
 
 #include "analysis/liquid_field.hpp"
 #include "core/execution_spaces.hpp"
+#include "core/kokkos_compat.hpp"
 #include "output/profiling_region.hpp"
 #include "scene/particle_builder.hpp"
 #include "solver/simulation.hpp"
@@ -45,8 +46,6 @@ Pair find_pair(const Scene& scene) {
               "') must be a rectangle on the wall");
   if (solid < 0) bad_scene("the scene has no solid block or wall");
   if (scene.pair_force.shape == PairForceShape::none) bad_scene("the scene has no pair force");
-  if (!scene.repulsive_wall.enabled)
-    bad_scene("the scene has no [repulsive_wall]: nothing keeps the liquid out of the solid");
   p.liquid = static_cast<std::size_t>(scene.blocks[static_cast<std::size_t>(p.block)].material);
   p.solid = static_cast<std::size_t>(solid);
   if (p.liquid == p.solid) bad_scene("the drop and the wall share one material");
@@ -95,23 +94,47 @@ Real std_of(const std::vector<Real>& v) {
   return std::sqrt(s / static_cast<Real>(v.size() - 1));
 }
 
-// Lowest y of a fluid particle, reduced where the state lives (no host copy every step).
-template <class MemorySpace>
+// The lowest fluid particle's y and the fluid's closest approach to a wall particle (the top
+// row's nearest column, periodic in the spacing), reduced where the state lives, so no host
+// copy of the state is made every step.
 struct LowestFluid {
+  Real y = 0, solid_distance = 0;
+};
+
+template <class MemorySpace>
+struct LowestFluidY {
   Kokkos::View<const Real*, MemorySpace> y;
   Kokkos::View<const int*, MemorySpace> kind;
   KOKKOS_INLINE_FUNCTION void operator()(const int i, Real& lowest) const {
-    if (kind(i) == static_cast<int>(ParticleKind::fluid) && y(i) < lowest) lowest = y(i);
+    if (kind(i) == static_cast<int>(ParticleKind::fluid)) lowest = math::fmin(lowest, y(i));
+  }
+};
+
+template <class MemorySpace>
+struct NearestWallDistance {
+  Kokkos::View<const Real*, MemorySpace> x, y;
+  Kokkos::View<const int*, MemorySpace> kind;
+  Real column_x, top_row, spacing;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, Real& nearest) const {
+    if (kind(i) != static_cast<int>(ParticleKind::fluid)) return;
+    const Real dx = math::remainder(x(i) - column_x, spacing);
+    nearest = math::fmin(nearest, math::hypot(dx, y(i) - top_row));
   }
 };
 
 template <class ExecSpace>
-Real lowest_fluid_y(const ParticleState<typename ExecSpace::memory_space>& s) {
-  Real lowest = 0;
-  Kokkos::parallel_reduce("capsph::lowest_fluid", Kokkos::RangePolicy<ExecSpace>(0, s.size()),
-                          LowestFluid<typename ExecSpace::memory_space>{s.y, s.kind},
-                          Kokkos::Min<Real>(lowest));
-  return lowest;
+LowestFluid lowest_fluid(const ParticleState<typename ExecSpace::memory_space>& s,
+                         const SessileWall& wall, const Real spacing) {
+  using Memory = typename ExecSpace::memory_space;
+  const Kokkos::RangePolicy<ExecSpace> all(0, s.size());
+  LowestFluid low;
+  Kokkos::parallel_reduce("capsph::lowest_fluid", all, LowestFluidY<Memory>{s.y, s.kind},
+                          Kokkos::Min<Real>(low.y));
+  Kokkos::parallel_reduce("capsph::nearest_wall_distance", all,
+                          NearestWallDistance<Memory>{s.x, s.y, s.kind, wall.column_x,
+                                                      wall.top_row, spacing},
+                          Kokkos::Min<Real>(low.solid_distance));
+  return low;
 }
 
 // One sessile run from `start` at liquid-solid strength ratio * s_ll.
@@ -144,11 +167,14 @@ SessileRun run_sessile(const Scene& base, const Pair& pair, Real ratio, ThetaBra
   run.ratio = ratio;
   run.strength = ratio * s_ll;
   run.min_fluid_y = 1e300;
+  run.min_solid_distance = 1e300;
   std::vector<Real> t, left, right, fitted, cap;
   std::size_t first = 0;  // first sample inside the steady window
   Real next = 0;
   while (true) {
-    run.min_fluid_y = std::fmin(run.min_fluid_y, lowest_fluid_y<ExecSpace>(sim.state()));
+    const LowestFluid low = lowest_fluid<ExecSpace>(sim.state(), wall, s.spacing);
+    run.min_fluid_y = std::fmin(run.min_fluid_y, low.y);
+    run.min_solid_distance = std::fmin(run.min_solid_distance, low.solid_distance);
     if (sim.time() >= next - 1e-12 * settings.sample_interval) {
       const SessileAngle a = measure_sessile_angle(sim.host_state(), s, wall, window);
       t.push_back(sim.time());
@@ -223,8 +249,10 @@ SessileWall find_sessile_wall(const ParticleState<Kokkos::HostSpace>& state, Rea
   SessileWall w;
   w.top_row = -1e300;
   for (std::size_t i = 0; i < state.size(); ++i)
-    if (state.kind(i) == static_cast<int>(ParticleKind::solid))
-      w.top_row = std::fmax(w.top_row, state.y(i));
+    if (state.kind(i) == static_cast<int>(ParticleKind::solid) && state.y(i) > w.top_row) {
+      w.top_row = state.y(i);
+      w.column_x = state.x(i);
+    }
   if (w.top_row == -1e300) bad_scene("the state has no solid particles");
   w.surface = w.top_row + 0.5 * spacing;
   return w;

@@ -23,7 +23,9 @@ using kokkos_math::fabs;
 using kokkos_math::floor;
 using kokkos_math::fmax;
 using kokkos_math::fmin;
+using kokkos_math::hypot;
 using kokkos_math::pow;
+using kokkos_math::remainder;
 using kokkos_math::sin;
 using kokkos_math::sqrt;
 

@@ -5,7 +5,8 @@
 #include "core/execution_spaces.hpp"
 #include "forces/pair_force_shapes.hpp"
 #include "integration/leapfrog.hpp"
-#include "solver/force_selection.hpp"
+#include "solver/force_stages.hpp"
+#include "walls/smooth_interfacial_viscosity.hpp"
 
 #include <cmath>
 #include <limits>
@@ -70,6 +71,19 @@ Real estimated_surface_tension(const Scene& scene) {
   return std::fabs(density * density / 3 * s_max * integral);
 }
 
+// The largest rate k = 2 eta* N / m of the interfacial drag on a liquid particle of the lightest
+// material (time_step.hpp). N: per pair, a bound on the partners' count (the lattice sites
+// within L0^S of a point number at most pi (L0^S / L0 + 1/sqrt(2))^2); smooth, the contact count
+// N_c, which that form never exceeds.
+Real interfacial_drag_rate(const Scene& scene, const Real min_density) {
+  const Real reach = scene.interfacial.cutoff / scene.spacing + 0.7071067811865476;
+  const Real partners = scene.interfacial.form == InterfacialForm::smooth
+                            ? interfacial_contact(scene.interfacial.cutoff / scene.spacing).count
+                            : 3.14159265358979323846 * reach * reach;
+  const Real mass = min_density * scene.spacing * scene.spacing;
+  return 2 * scene.interfacial.eta * partners / mass;
+}
+
 ForceParameters force_parameters(const Scene& scene) {
   ForceParameters p;
   p.kernel = scene.kernel;
@@ -92,13 +106,19 @@ ForceParameters force_parameters(const Scene& scene) {
   p.wall_k_over_beta = scene.repulsive_wall.strength / scene.repulsive_wall.spacing_ratio;
   p.wall_h = scene.repulsive_wall.range > 0 ? scene.repulsive_wall.range : p.h;
   p.interfacial = scene.interfacial.enabled;
+  p.interfacial_smooth = scene.interfacial.form == InterfacialForm::smooth;
   p.interfacial_eta = scene.interfacial.eta;
   p.interfacial_cutoff = scene.interfacial.cutoff;
-  // Repulsive walls replace the dynamic boundary: solids leave the density and pressure sums.
-  if (p.repulsive_wall) {
-    p.solids_in_sums = false;
-    p.fluid_only_density = true;
+  if (p.interfacial_smooth) {
+    const InterfacialContact c = interfacial_contact(scene.interfacial.cutoff / scene.spacing);
+    p.interfacial_contact_count = c.count;
+    p.interfacial_contact_weight = c.weight;
   }
+  // The wall model (scene.walls, docs/walls.md); the reader has made density_from_fluid_only
+  // agree with it, so what the run record says is what runs.
+  p.solids_in_sums = scene.boundary.model != WallModel::repulsive;
+  p.extrapolated_walls = scene.boundary.model == WallModel::extrapolated;
+  p.solid_viscous_coupling = scene.boundary.viscous == WallViscous::no_slip ? 1 : 0;
   return p;
 }
 
@@ -113,11 +133,15 @@ Real ForceParameters::max_cutoff() const {
 }
 
 template <class ExecSpace>
+Simulation<ExecSpace>::~Simulation() = default;
+template <class ExecSpace>
+Simulation<ExecSpace>::Simulation(Simulation&&) noexcept = default;
+
+template <class ExecSpace>
 Simulation<ExecSpace>::Simulation(const Scene& scene,
                                   const ParticleState<Kokkos::HostSpace>& initial)
     : Simulation(scene, initial, SetUpOnly{}) {
   build_neighbours();
-  cells_.reorder(state_);
   evaluate_forces();
   update_time_step();
 }
@@ -134,6 +158,9 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   steps_ = point.steps;
   dt_ = point.dt;
   warned_fixed_dt_ = point.warned_fixed_dt;
+  // The list the run had: binned where it binned them, in the stored order (no reorder).
+  const bool binned = point.binned_x.size() == state.size() && point.binned_y.size() == state.size();
+  build_neighbours(binned ? &point : nullptr);
   warnings_ = point.warnings;
   for (const std::string& w : warnings_)
     if (w.find(compression_warning_prefix) != std::string::npos) warned_compression_ = true;
@@ -189,21 +216,50 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   if (scene.pair_force.shape != PairForceShape::none)
     limit_inputs_.surface_tension = estimated_surface_tension(scene);
   limit_inputs_.min_density = min_density;
+  if (scene.interfacial.enabled)
+    limit_inputs_.interfacial_drag_rate = interfacial_drag_rate(scene, min_density);
 
   // Cells half the SPH support high and a quarter wide: the SPH loops then scan about 4.5
   // support^2 of candidates per particle instead of 9 (cell_grid.hpp, docs/performance.md); the
   // longer-ranged capillary loops walk more.
+  // The grid holds every search: the largest cut-off plus the skin (docs/solver.md).
   const Real support = smoothing_support_factor(params_.kernel) * params_.h;
-  grid_ = make_cell_grid(scene.domain, params_.max_cutoff(), scene.periodic_x, scene.periodic_y,
-                         support / columns_per_support, support / cells_per_support);
-  force_evaluation_ = select_force_evaluation<ExecSpace>(params_);
-  capillary_evaluation_ = select_capillary_evaluation<ExecSpace>(params_);
+  skin_ = scene.skin_over_spacing * scene.spacing;
+  cells_.set_skin(skin_);
+  grid_ = make_cell_grid(scene.domain, params_.max_cutoff() + skin_, scene.periodic_x,
+                         scene.periodic_y, support / columns_per_support,
+                         support / cells_per_support);
+  stages_ = make_force_stages<ExecSpace>(params_);
+  for (std::size_t i = 0; i < initial.size(); ++i)
+    n_fluid_ += initial.kind(i) == static_cast<int>(ParticleKind::fluid);
 }
 
 template <class ExecSpace>
-void Simulation<ExecSpace>::build_neighbours() {
-  const CellListReport report = cells_.build(grid_, state_);
-  if (report.outside_count == 0) return;
+void Simulation<ExecSpace>::build_neighbours(const RestartPoint* binned) {
+  ++builds_;
+  if (binned) {
+    // The state is in the order that binning gave it: the list comes out in the same order.
+    const auto bx = Kokkos::create_mirror_view_and_copy(
+        memory_space(), Kokkos::View<const Real*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged>(
+                            binned->binned_x.data(), binned->binned_x.size()));
+    const auto by = Kokkos::create_mirror_view_and_copy(
+        memory_space(), Kokkos::View<const Real*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged>(
+                            binned->binned_y.data(), binned->binned_y.size()));
+    cells_.rebin_by_kind(grid_, state_, bx, by);
+  } else {
+    const CellListReport report = cells_.build_by_kind(grid_, state_);
+    if (report.outside_count > 0) report_outside(report);
+    cells_.reorder(state_);  // the pair loops read the state in cell order
+  }
+  // What depends on the order: the partner data, and where fluid meets solid, for every search
+  // until the next build (so within the largest cut-off plus the skin).
+  fill_partner_data<ExecSpace>(partners_, materials_, state_);
+  contacts_.build(cells_.view(Segment::fluid), state_.x, state_.y, n_fluid_,
+                  static_cast<int>(state_.size()), params_.max_cutoff() + skin_);
+}
+
+template <class ExecSpace>
+void Simulation<ExecSpace>::report_outside(const CellListReport& report) const {
   auto host = host_state();
   const int i = report.first_outside;
   std::ostringstream msg;
@@ -229,10 +285,13 @@ void Simulation<ExecSpace>::measure_max_acceleration() {
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::evaluate_forces() {
-  fill_partner_data<ExecSpace>(partners_, materials_, state_);  // after every reorder
-  const ForceContext<memory_space> ctx{cells_.view(), materials_, pair_strength_, partners_};
-  force_evaluation_(params_, ctx, state_);
-  if (capillary_evaluation_) capillary_evaluation_(params_, ctx, state_);
+  const StageContext<ExecSpace> ctx{state_,          cells_.view(Segment::fluid),
+                                    cells_.view(Segment::solid), n_fluid_,
+                                    materials_,      partners_,
+                                    pair_strength_,  motions_,
+                                    time_,           contacts_.fluid(),
+                                    contacts_.solid()};
+  for (const auto& stage : stages_) stage->run(ctx);
   measure_max_acceleration();
   if (!std::isfinite(max_acceleration_)) diagnose_nonfinite();
   if (!warned_compression_) check_compression();
@@ -302,12 +361,23 @@ void Simulation<ExecSpace>::step() {
   time_ += dt_;
   ++steps_;
 
-  build_neighbours();
-  cells_.reorder(state_);  // every step: the pair loops read the state in cell order
+  // The list stays valid while no particle has moved more than half the skin since it was
+  // binned (no skin: rebuilt every step).
+  if (!(skin_ > 0) || !(cells_.max_displacement(state_) <= 0.5 * skin_)) build_neighbours();
   evaluate_forces();
   Kokkos::parallel_for("capsph::kick", KickPolicy(0, state_.size()), integrator());
   update_time_step();
   Kokkos::Profiling::popRegion();
+}
+
+template <class ExecSpace>
+RestartPoint Simulation<ExecSpace>::restart_point() const {
+  RestartPoint p{time_, steps_, dt_, warned_fixed_dt_, warnings_, {}, {}};
+  const auto bx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cells_.binned_x());
+  const auto by = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cells_.binned_y());
+  p.binned_x.assign(bx.data(), bx.data() + bx.extent(0));
+  p.binned_y.assign(by.data(), by.data() + by.extent(0));
+  return p;
 }
 
 template <class ExecSpace>
