@@ -1,6 +1,6 @@
 #pragma once
 // The Kokkos execution spaces capsph compiles its solver for, listed once: every explicit
-// instantiation (Simulation, the force selections, the calibrations) and every run-time choice
+// instantiation (Simulation, the force stages, the calibrations) and every run-time choice
 // of a backend (capsph run, calibrate, the tests) goes through this list, so a new backend is
 // a few lines here and in core/backend.cpp.
 #include "core/backend.hpp"

@@ -8,7 +8,8 @@
 //    (the same pair function: this checks which pairs the cell list finds, periodic images
 //    included);
 //  - free-slip walls exert no viscous stress, no-slip ones drag;
-//  - the sweep is bitwise the same on every backend and thread count.
+//  - the sweep is bitwise the same on every host backend and thread count (the gather on a GPU
+//    run to run).
 //
 // Tolerance. a_i sums ~50 pair terms t_ij; two summation orders differ by at most
 // 2 (n - 1) eps sum_j |t_ij| ~ 1e-14 (n |t|) in double, and the periodic image x_j +- L rounds
@@ -169,10 +170,15 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
     }
     return a;
   }
-  if (how == Traversal::sweep)
-    sweep_pairs<ExecSpace>("fluid", fluid, list.view(Segment::fluid));
-  else
-    gather_pairs<ExecSpace>("fluid", fluid, list.view(Segment::fluid), 0, n_fluid, true);
+  bool swept = false;
+  if constexpr (capsph::testing::runs_on_host<ExecSpace>) {
+    if (how == Traversal::sweep) {
+      sweep_pairs<ExecSpace>("fluid", fluid, list.view(Segment::fluid));
+      swept = true;
+    }
+  }
+  EXPECT_EQ(swept, how == Traversal::sweep) << "the symmetric sweep runs on CPU threads only";
+  if (!swept) gather_pairs<ExecSpace>("fluid", fluid, list.view(Segment::fluid), 0, n_fluid, true);
   if constexpr (!std::is_void_v<WallViscosity>) {
     const MomentumPairs<GaussianKernel, WallViscosity, Space, S> wall{
         kernel, bind_to_state(make_viscosity<WallViscosity, Space>(h), s), partners, s.x, s.y,
@@ -207,9 +213,18 @@ void expect_close(const Accelerations& got, const Accelerations& want, const dou
   EXPECT_EQ(failures, 0) << "worst difference " << worst / scale << " of max|a| " << scale;
 }
 
+// The traversal of the fluid pairs a backend runs (solver/force_stage.hpp).
+template <class ExecSpace>
+constexpr Traversal fluid_traversal =
+    capsph::testing::runs_on_host<ExecSpace> ? Traversal::sweep : Traversal::gather;
+
 template <class ExecSpace>
 class MomentumPairsTest : public ::testing::Test {};
 TYPED_TEST_SUITE(MomentumPairsTest, capsph::testing::Backends, capsph::testing::BackendName);
+// The symmetric sweep's tests: on CPU threads only.
+template <class ExecSpace>
+class MomentumSweepTest : public ::testing::Test {};
+TYPED_TEST_SUITE(MomentumSweepTest, capsph::testing::HostBackends, capsph::testing::BackendName);
 
 constexpr double double_tolerance = 1e-11, float_tolerance = 3e-4;  // see the header
 
@@ -224,7 +239,7 @@ void sweep_matches_gather(const char* name, const double tolerance) {
   }
 }
 
-TYPED_TEST(MomentumPairsTest, SweepMatchesGatherInDouble) {
+TYPED_TEST(MomentumSweepTest, SweepMatchesGatherInDouble) {
   sweep_matches_gather<TypeParam, NoViscosity, double>("pressure only", double_tolerance);
   sweep_matches_gather<TypeParam, ArtificialViscosity, double>("artificial", double_tolerance);
   sweep_matches_gather<TypeParam, LaminarViscosity, double>("laminar", double_tolerance);
@@ -232,7 +247,7 @@ TYPED_TEST(MomentumPairsTest, SweepMatchesGatherInDouble) {
       "artificial and laminar", double_tolerance);
 }
 
-TYPED_TEST(MomentumPairsTest, SweepMatchesGatherInFloat) {
+TYPED_TEST(MomentumSweepTest, SweepMatchesGatherInFloat) {
   sweep_matches_gather<TypeParam, ArtificialAnd<LaminarViscosity>, float>(
       "artificial and laminar, float", float_tolerance);
 }
@@ -260,11 +275,11 @@ TYPED_TEST(MomentumPairsTest, FreeSlipWallsExertNoViscousStress) {
   Configuration c = make_configuration(1.0 / 64, true, rng);
   for (std::size_t k = 0; k < c.state.size(); ++k) c.state.p(k) = 0;
   using Wall = MorrisWallViscosity<typename TypeParam::memory_space>;
-  const Accelerations no_walls = accelerations<TypeParam, LaminarViscosity, double>(c, Traversal::sweep);
+  constexpr Traversal how = fluid_traversal<TypeParam>;
+  const Accelerations no_walls = accelerations<TypeParam, LaminarViscosity, double>(c, how);
   const Accelerations free_slip =
-      accelerations<TypeParam, LaminarViscosity, double, NoViscosity>(c, Traversal::sweep);
-  const Accelerations no_slip =
-      accelerations<TypeParam, LaminarViscosity, double, Wall>(c, Traversal::sweep);
+      accelerations<TypeParam, LaminarViscosity, double, NoViscosity>(c, how);
+  const Accelerations no_slip = accelerations<TypeParam, LaminarViscosity, double, Wall>(c, how);
   EXPECT_EQ(free_slip.ax, no_walls.ax);
   EXPECT_EQ(free_slip.ay, no_walls.ay);
   // The walls' drag: of the order of the fluid's own viscous accelerations (the walls move at
@@ -279,15 +294,18 @@ TYPED_TEST(MomentumPairsTest, FreeSlipWallsExertNoViscousStress) {
 }
 
 // Every particle receives its terms in an order fixed by the cell list (row_phases.hpp), so the
-// sweep is bitwise the same on every backend and thread count.
+// sweep is bitwise the same on every host backend and thread count, and the gather on a GPU run
+// to run (support/backends.hpp: BitwiseReference).
 TYPED_TEST(MomentumPairsTest, BitwiseTheSameAsOnSerial) {
+  using Reference = capsph::testing::BitwiseReference<TypeParam>;
   std::mt19937 rng(53);
   const Configuration c = make_configuration(1.0 / 64, true, rng);
   using Viscosity = ArtificialAnd<LaminarViscosity>;
-  const Accelerations here = accelerations<TypeParam, Viscosity, double>(c, Traversal::sweep);
-  const Accelerations serial = accelerations<Kokkos::Serial, Viscosity, double>(c, Traversal::sweep);
-  EXPECT_EQ(here.ax, serial.ax);
-  EXPECT_EQ(here.ay, serial.ay);
+  constexpr Traversal how = fluid_traversal<TypeParam>;
+  const Accelerations here = accelerations<TypeParam, Viscosity, double>(c, how);
+  const Accelerations reference = accelerations<Reference, Viscosity, double>(c, how);
+  EXPECT_EQ(here.ax, reference.ax);
+  EXPECT_EQ(here.ay, reference.ay);
 }
 
 }  // namespace
