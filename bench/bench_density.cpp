@@ -34,7 +34,10 @@ void run_density(benchmark::State& st, const Traversal traversal) {
 
 void summation_density(benchmark::State& st) { run_density<Real>(st, Traversal::gather); }
 void summation_density_float(benchmark::State& st) { run_density<float>(st, Traversal::gather); }
-void summation_density_symmetric(benchmark::State& st) { run_density<Real>(st, Traversal::sweep); }
+void summation_density_symmetric(benchmark::State& st) {
+  if (skipped_off_cpu_threads(st)) return;
+  run_density<Real>(st, Traversal::sweep);
+}
 
 }  // namespace
 

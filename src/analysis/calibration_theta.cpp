@@ -1,6 +1,8 @@
 #include "analysis/calibration_theta.hpp"
 
 #include "analysis/liquid_field.hpp"
+#include "core/execution_spaces.hpp"
+#include "core/kokkos_compat.hpp"
 #include "output/profiling_region.hpp"
 #include "scene/particle_builder.hpp"
 #include "solver/simulation.hpp"
@@ -92,6 +94,49 @@ Real std_of(const std::vector<Real>& v) {
   return std::sqrt(s / static_cast<Real>(v.size() - 1));
 }
 
+// The lowest fluid particle's y and the fluid's closest approach to a wall particle (the top
+// row's nearest column, periodic in the spacing), reduced where the state lives, so no host
+// copy of the state is made every step.
+struct LowestFluid {
+  Real y = 0, solid_distance = 0;
+};
+
+template <class MemorySpace>
+struct LowestFluidY {
+  Kokkos::View<const Real*, MemorySpace> y;
+  Kokkos::View<const int*, MemorySpace> kind;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, Real& lowest) const {
+    if (kind(i) == static_cast<int>(ParticleKind::fluid)) lowest = math::fmin(lowest, y(i));
+  }
+};
+
+template <class MemorySpace>
+struct NearestWallDistance {
+  Kokkos::View<const Real*, MemorySpace> x, y;
+  Kokkos::View<const int*, MemorySpace> kind;
+  Real column_x, top_row, spacing;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, Real& nearest) const {
+    if (kind(i) != static_cast<int>(ParticleKind::fluid)) return;
+    const Real dx = math::remainder(x(i) - column_x, spacing);
+    nearest = math::fmin(nearest, math::hypot(dx, y(i) - top_row));
+  }
+};
+
+template <class ExecSpace>
+LowestFluid lowest_fluid(const ParticleState<typename ExecSpace::memory_space>& s,
+                         const SessileWall& wall, const Real spacing) {
+  using Memory = typename ExecSpace::memory_space;
+  const Kokkos::RangePolicy<ExecSpace> all(0, s.size());
+  LowestFluid low;
+  Kokkos::parallel_reduce("capsph::lowest_fluid", all, LowestFluidY<Memory>{s.y, s.kind},
+                          Kokkos::Min<Real>(low.y));
+  Kokkos::parallel_reduce("capsph::nearest_wall_distance", all,
+                          NearestWallDistance<Memory>{s.x, s.y, s.kind, wall.column_x,
+                                                      wall.top_row, spacing},
+                          Kokkos::Min<Real>(low.solid_distance));
+  return low;
+}
+
 // One sessile run from `start` at liquid-solid strength ratio * s_ll.
 template <class ExecSpace>
 SessileRun run_sessile(const Scene& base, const Pair& pair, Real ratio, ThetaBranch start,
@@ -124,22 +169,14 @@ SessileRun run_sessile(const Scene& base, const Pair& pair, Real ratio, ThetaBra
   run.min_fluid_y = 1e300;
   run.min_solid_distance = 1e300;
   std::vector<Real> t, left, right, fitted, cap;
-  auto lowest_fluid = [&](const ParticleState<Kokkos::HostSpace>& st) {
-    for (std::size_t i = 0; i < st.size(); ++i)
-      if (st.kind(i) == static_cast<int>(ParticleKind::fluid)) {
-        run.min_fluid_y = std::fmin(run.min_fluid_y, st.y(i));
-        const Real dx = std::remainder(st.x(i) - wall.column_x, s.spacing);
-        run.min_solid_distance =
-            std::fmin(run.min_solid_distance, std::hypot(dx, st.y(i) - wall.top_row));
-      }
-  };
   std::size_t first = 0;  // first sample inside the steady window
   Real next = 0;
   while (true) {
-    const ParticleState<Kokkos::HostSpace> host = sim.host_state();
-    lowest_fluid(host);
+    const LowestFluid low = lowest_fluid<ExecSpace>(sim.state(), wall, s.spacing);
+    run.min_fluid_y = std::fmin(run.min_fluid_y, low.y);
+    run.min_solid_distance = std::fmin(run.min_solid_distance, low.solid_distance);
     if (sim.time() >= next - 1e-12 * settings.sample_interval) {
-      const SessileAngle a = measure_sessile_angle(host, s, wall, window);
+      const SessileAngle a = measure_sessile_angle(sim.host_state(), s, wall, window);
       t.push_back(sim.time());
       left.push_back(a.left);
       right.push_back(a.right);
@@ -338,14 +375,10 @@ ThetaCalibration calibrate_contact_angle(const Scene& scene,
   return cal;
 }
 
-#ifdef KOKKOS_ENABLE_SERIAL
-template ThetaCalibration calibrate_contact_angle<Kokkos::Serial>(const Scene&,
-                                                                  const ThetaCalibrationSettings&);
-#endif
-#ifdef KOKKOS_ENABLE_OPENMP
-template ThetaCalibration calibrate_contact_angle<Kokkos::OpenMP>(const Scene&,
-                                                                  const ThetaCalibrationSettings&);
-#endif
+#define CAPSPH_INSTANTIATE_THETA_CALIBRATION(Space)                    \
+  template ThetaCalibration calibrate_contact_angle<Space>(const Scene&, \
+                                                           const ThetaCalibrationSettings&);
+CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_INSTANTIATE_THETA_CALIBRATION)
 
 Real ratio_for_contact_angle(const ThetaCalibration& cal, Real degrees, ThetaBranch branch) {
   const std::string where = (cal.file.empty() ? std::string("the calibration") : cal.file) + ": ";

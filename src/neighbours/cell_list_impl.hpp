@@ -36,7 +36,7 @@ struct AssignCellKeys {
     const bool solid = segments > 1 && kind(i) != static_cast<int>(ParticleKind::fluid);
     const int key = solid ? cell + grid.num_cells() : cell;
     keys(i) = key;
-    Kokkos::atomic_increment(&count(key));
+    Kokkos::atomic_add(&count(key), 1);  // atomic_increment is deprecated in Kokkos 4
   }
 };
 

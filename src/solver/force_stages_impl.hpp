@@ -1,5 +1,6 @@
 #pragma once
 // make_force_stages_in (force_stages.hpp), included by the two files that instantiate it.
+#include "core/execution_spaces.hpp"
 #include "solver/force_stages.hpp"
 #include "solver/stages/capillary_stages.hpp"
 #include "solver/stages/density_stage.hpp"
@@ -82,17 +83,13 @@ ForceStages<ExecSpace> make_force_stages_in(const ForceParameters& prm) {
   return stages;
 }
 
-// The instantiations for pair arithmetic S on every enabled host backend.
+// The instantiations for pair arithmetic S (double or float) on every backend of the build
+// (core/execution_spaces.hpp).
 #define CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Space, S) \
   template ForceStages<Space> make_force_stages_in<Space, S>(const ForceParameters&);
-#if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)
-#define CAPSPH_INSTANTIATE_FORCE_STAGES(S)            \
-  CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Kokkos::Serial, S) \
-  CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Kokkos::OpenMP, S)
-#elif defined(KOKKOS_ENABLE_OPENMP)
-#define CAPSPH_INSTANTIATE_FORCE_STAGES(S) CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Kokkos::OpenMP, S)
-#else
-#define CAPSPH_INSTANTIATE_FORCE_STAGES(S) CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Kokkos::Serial, S)
-#endif
+#define CAPSPH_INSTANTIATE_FORCE_STAGES_double(Space) CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Space, double)
+#define CAPSPH_INSTANTIATE_FORCE_STAGES_float(Space) CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Space, float)
+#define CAPSPH_INSTANTIATE_FORCE_STAGES(S) \
+  CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_INSTANTIATE_FORCE_STAGES_##S)
 
 }  // namespace capsph
