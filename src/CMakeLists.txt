@@ -19,6 +19,14 @@ else()
 endif()
 target_compile_features(capsph_core PUBLIC cxx_std_17)
 capsph_set_warnings(capsph_core)
+# Eigen's AVX-512 reductions (used where -march=native has AVX-512) trip GCC 12's
+# -Wmaybe-uninitialized inside GCC's own intrinsics headers: a false positive in code that is not
+# ours, silenced for the three files that use Eigen only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(analysis/circle_fit.cpp analysis/contact_angle.cpp
+                              study/least_squares_line.cpp PROPERTIES
+                              COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" capsph_build_type)
 # A CUDA build also names the toolkit and the GPU architecture it compiled for (docs/cuda.md).
 set(capsph_device_description "")

@@ -252,9 +252,11 @@ void Simulation<ExecSpace>::build_neighbours(const RestartPoint* binned) {
     cells_.reorder(state_);  // the pair loops read the state in cell order
   }
   // What depends on the order: the partner data, and where fluid meets solid, for every search
-  // until the next build (so within the largest cut-off plus the skin).
+  // until the next build (so within the largest cut-off plus the skin), found from where the
+  // particles were binned: a restart, binned where the run was, finds the same contacts (the
+  // solids outside them keep their last density and pressure, which the output shows).
   fill_partner_data<ExecSpace>(partners_, materials_, state_);
-  contacts_.build(cells_.view(Segment::fluid), state_.x, state_.y, n_fluid_,
+  contacts_.build(cells_.view(Segment::fluid), cells_.binned_x(), cells_.binned_y(), n_fluid_,
                   static_cast<int>(state_.size()), params_.max_cutoff() + skin_);
 }
 
