@@ -52,9 +52,12 @@ class CircleBins {
 
  private:
   long long cell_of(Real v) const { return static_cast<long long>(std::floor(v / cell_)); }
-  static std::int64_t key(long long a, long long b) { return (a << 32) ^ (b & 0xffffffffLL); }
+  // Unsigned: a negative cell index shifted as a signed value is undefined behaviour.
+  static std::uint64_t key(long long a, long long b) {
+    return (static_cast<std::uint64_t>(a) << 32) ^ (static_cast<std::uint64_t>(b) & 0xffffffffULL);
+  }
   Real cell_ = 0;
-  std::unordered_map<std::int64_t, std::vector<std::size_t>> bins_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> bins_;
 };
 
 // The circles that shape the union (their indices): those not inside an earlier-listed or
@@ -263,9 +266,12 @@ class SiteHash {
   }
 
  private:
-  static std::int64_t key(long long a, long long b) { return (a << 32) ^ (b & 0xffffffffLL); }
+  // Unsigned: a negative cell index shifted as a signed value is undefined behaviour.
+  static std::uint64_t key(long long a, long long b) {
+    return (static_cast<std::uint64_t>(a) << 32) ^ (static_cast<std::uint64_t>(b) & 0xffffffffULL);
+  }
   Real cell_;
-  std::unordered_map<std::int64_t, std::vector<Vec2>> cells_;
+  std::unordered_map<std::uint64_t, std::vector<Vec2>> cells_;
 };
 
 void lay_out_polygon_conforming(const std::vector<Vec2>& v, Real L0, int max_layers, int source,
