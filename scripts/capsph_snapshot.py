@@ -29,6 +29,16 @@ def snapshot_files(run_dir):
     return sorted(glob.glob(os.path.join(run_dir, "snapshots", "snap_*.h5")))
 
 
+def snapshot_path(path):
+    """A snapshot file as given, or the last snapshot of a run directory."""
+    if os.path.isdir(path):
+        snaps = snapshot_files(path)
+        if not snaps:
+            raise SystemExit(f"{path}: no snapshots/snap_*.h5")
+        return snaps[-1]
+    return path
+
+
 def read_state(path):
     """{field: array} of the solver's fields, plus "time", "step", "legend" ({index field:
     [names by value]}; empty for a checkpoint), "scene_name" and "parameters" (the resolved

@@ -27,19 +27,10 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from capsph_snapshot import read_state, snapshot_files  # noqa: E402
+from capsph_snapshot import read_state, snapshot_path  # noqa: E402
 
 ROW_JUMP = 0.3  # L0: a lattice row's spread is ~0.1 L0, neighbouring rows stand ~1 L0 apart
 ROWS = 4        # the rows reported (deeper rows blur into the bulk)
-
-
-def snapshot_path(path):
-    if os.path.isdir(path):
-        snaps = snapshot_files(path)
-        if not snaps:
-            raise SystemExit(f"{path}: no snapshots/snap_*.h5")
-        return snaps[-1]
-    return path
 
 
 def read_snapshot(path):

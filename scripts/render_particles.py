@@ -19,16 +19,7 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from capsph_snapshot import read_state, snapshot_files  # noqa: E402
-
-
-def snapshot_path(path):
-    if os.path.isdir(path):
-        snaps = snapshot_files(path)
-        if not snaps:
-            raise SystemExit(f"{path}: no snapshots/snap_*.h5")
-        return snaps[-1]
-    return path
+from capsph_snapshot import read_state, snapshot_path  # noqa: E402
 
 
 def spacing_of(text):
