@@ -39,9 +39,21 @@ ContactAngle measure_contact_angle(const LiquidField& liquid, const WallLine& wa
     px = wall.px + t * tx + d * wall.nx;
     py = wall.py + t * ty + d * wall.ny;
   };
+  // Only the part of the grid whose edges can hold a kept crossing is evaluated: a crossing lies
+  // on an edge within one step of its end points, and is kept only within [near, far] of the wall
+  // and within 2 far of the estimate (so |t - t_est| <= 2 far). Two steps of margin; the lattice
+  // and the order in which crossings are collected are those of the whole grid, so the fit is
+  // the same to the bit, at a third of the colour evaluations (docs/performance.md).
+  const auto clamp_index = [](Real v, int n) {
+    return static_cast<int>(std::fmin(std::fmax(v, Real(0)), Real(n - 1)));
+  };
+  const int id_lo = clamp_index(std::floor(window.near / step) - 2, nd);
+  const int id_hi = clamp_index(std::ceil(window.far / step) + 2, nd);
+  const int it_lo = clamp_index(std::floor((reach - 2 * window.far) / step) - 2, nt);
+  const int it_hi = clamp_index(std::ceil((reach + 2 * window.far) / step) + 2, nt);
   std::vector<Real> level(static_cast<std::size_t>(nt * nd));
-  for (int id = 0; id < nd; ++id)
-    for (int it = 0; it < nt; ++it) {
+  for (int id = id_lo; id <= id_hi; ++id)
+    for (int it = it_lo; it <= it_hi; ++it) {
       Real px, py;
       at(it, id, px, py);
       level[static_cast<std::size_t>(id * nt + it)] = liquid.colour(px, py) - Real(0.5);
@@ -62,10 +74,10 @@ ContactAngle measure_contact_angle(const LiquidField& liquid, const WallLine& wa
     fx.push_back(px);
     fy.push_back(py);
   };
-  for (int id = 0; id < nd; ++id)
-    for (int it = 0; it < nt; ++it) {
-      if (it + 1 < nt) crossing(it, id, it + 1, id);
-      if (id + 1 < nd) crossing(it, id, it, id + 1);
+  for (int id = id_lo; id <= id_hi; ++id)
+    for (int it = it_lo; it <= it_hi; ++it) {
+      if (it + 1 <= it_hi) crossing(it, id, it + 1, id);
+      if (id + 1 <= id_hi) crossing(it, id, it, id + 1);
     }
   const std::size_t n = fx.size();
   result.points = static_cast<int>(n);
