@@ -2,6 +2,7 @@
 
 #include "study/run_schedule.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <ostream>
@@ -62,8 +63,12 @@ int decode(const std::string& text, int rank, const std::string& host,
 DistributedReport run_distributed(const StudyRanks& ranks, const std::vector<ChildJob>& jobs,
                                   const std::vector<double>& costs, int per_rank,
                                   std::ostream& out, const std::function<bool()>& should_stop) {
-  const std::vector<std::size_t> mine =
+  std::vector<std::size_t> mine =
       items_of_rank(assign_to_ranks(costs, ranks.size()), ranks.rank());
+  // Longest first on the rank's own cores too: a long run started last would run alone at the
+  // end (docs/study.md, Scheduling).
+  std::stable_sort(mine.begin(), mine.end(),
+                   [&costs](std::size_t a, std::size_t b) { return costs[a] > costs[b]; });
   std::vector<ChildJob> my_jobs;
   for (std::size_t k : mine) my_jobs.push_back(jobs[k]);
   const std::string prefix =
