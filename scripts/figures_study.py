@@ -63,6 +63,12 @@ def probe_mean_angle(series_path):
     return data["time"][ok], theta[ok]
 
 
+def theta_d(r):
+    """theta_d with the rest branch's drift over its window removed, as the fit takes it."""
+    creep = number(r.get("theta_d_creep", "0"))
+    return number(r["theta_d_mean"]) - (creep if math.isfinite(creep) else 0.0)
+
+
 def theta_vs_time(out, runs, figures):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     drawn = 0
@@ -91,13 +97,13 @@ def theta_vs_ca(runs, figures):
             if not sel:
                 continue
             ca = [number(r["ca"]) for r in sel]
-            th = [number(r["theta_d_mean"]) for r in sel]
+            th = [theta_d(r) for r in sel]
             err = [number(r["theta_d_err"]) for r in sel]
             label = f"{direction}, {'with' if interfacial == '1' else 'without'} eta*"
             ax.errorbar(ca, th, yerr=err, fmt=marker, fillstyle=fill, capsize=2, label=label)
     ax.set_xscale("log")
     ax.set_xlabel("Ca = mu v / sigma")
-    ax.set_ylabel("dynamic angle theta_d (deg)")
+    ax.set_ylabel("dynamic angle theta_d, rest drift removed (deg)")
     ax.legend(fontsize=8)
     fig.tight_layout()
     save(fig, os.path.join(figures, "theta_vs_ca.png"))
@@ -117,7 +123,7 @@ def fit_figure(runs, fits, direction, figures):
         # Signed as the fit: cos theta_s - cos theta_d advancing, its negative receding; points on
         # the wrong side of theta_s (y <= 0) are drawn at the axis' bottom as crosses.
         sign = 1 if direction == "advancing" else -1
-        y = np.array([sign * (math.cos(theta_s) - math.cos(math.radians(number(r["theta_d_mean"]))))
+        y = np.array([sign * (math.cos(theta_s) - math.cos(math.radians(theta_d(r))))
                       for r in sel])
         keep = (ca > 0) & (y > 0) & np.isfinite(ca) & np.isfinite(y)
         word = "with" if interfacial == "1" else "without"

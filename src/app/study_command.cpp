@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <initializer_list>
 #include <iostream>
@@ -262,6 +263,18 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
     }
   }
 
+  // The rest branch's drift over every moving run's theta window (run_analysis.hpp: creep).
+  for (const StudyRunResult& rest : results) {
+    if (!rest.run.rest || !rest.measured.measured) continue;
+    const SeriesTable rest_series =
+        read_series((runs_dir / rest.run.name / "series.csv").string());
+    for (StudyRunResult& res : results)
+      if (res.measured.measured && !res.run.rest && res.run.interfacial == rest.run.interfacial) {
+        const double drift = mean_probe_angle(rest_series, config.probes,
+                                              res.measured.theta.begin, res.measured.theta.end);
+        if (std::isfinite(drift)) res.measured.creep = drift - relaxed.theta.mean;
+      }
+  }
   const std::vector<StudyFit> fits = fit_study(results, config, relaxed);
   StudyTiming timing;
   timing.jobs = jobs * ranks.size();

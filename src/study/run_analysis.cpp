@@ -82,9 +82,16 @@ RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
     return m;
   }
   const double w = config.window, tol = config.steady_tolerance;
-  if (!run.rest) {
+  if (!run.rest && run.lattice_period > 0) {
+    m.theta = periodic_window_statistics(s.time, s.theta, run.motion_stop, run.lattice_period,
+                                         run.window_periods, tol);
+    m.theta_error = block_standard_error(s.time, s.theta, m.theta.begin, m.theta.end,
+                                         run.window_periods);
+  } else if (!run.rest) {
     m.theta = window_statistics(s.time, s.theta, run.motion_stop - w, run.motion_stop, tol);
     m.theta_error = block_standard_error(s.time, s.theta, m.theta.begin, m.theta.end);
+  }
+  if (!run.rest) {
     // The line speed over the second half of the constant-speed part of the motion.
     const double steady_from = run.motion_start + config.ramp;
     const WindowStatistics height =
@@ -117,6 +124,19 @@ RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
   }
   m.measured = true;
   return m;
+}
+
+double mean_probe_angle(const SeriesTable& series, const std::vector<std::string>& probes,
+                        double begin, double end) {
+  const ProbeSeries s = probe_series(series, probes);
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < s.time.size(); ++i)
+    if (s.time[i] >= begin && s.time[i] <= end) {
+      sum += s.theta[i];
+      ++n;
+    }
+  return n ? sum / n : std::nan("");
 }
 
 RelaxedAngle analyse_relaxation(const SeriesTable& series, const StudyConfig& config) {

@@ -1,9 +1,10 @@
 #pragma once
 // What one run of the study measured, from its time series (docs/method.md §6, docs/study.md).
-// Every angle is a mean over a window of the study's `window` seconds, so static, dynamic and
-// quasi-static angles average alike:
+// Every angle is a mean over a window of the study's `window` seconds, or, in motion, of whole
+// stick-slip periods at least that long (StudyRun::lattice_period), so that every phase of the
+// contact line's slip over the solid lattice counts alike:
 //   theta      the dynamic angle over the last window of the moving phase (with its spread and
-//              steadiness), and its standard error from block averages;
+//              steadiness), and its standard error from block averages (a block per period);
 //   line speed the least-squares slope of the contact height over the second half of the
 //              constant-speed part of the motion (longer than a window: a slow line moves
 //              little in one);
@@ -32,6 +33,10 @@ struct RunMeasurement {
   double theta_end_error = 0;
   double u_wall = 0, u_centre = 0;  // mean slip-probe velocities over the theta window (m/s)
   double slip_length = 0;           // m (inf: a plug; NaN: no slip probe)
+  // degrees: the rest branch's own drift over the theta window (its mean there minus the
+  // relaxed angle), removed from theta_d in the fit as the hold's is from theta_s; 0 without a
+  // rest branch (set by the study).
+  double creep = 0;
 };
 
 // The probe-mean angle and contact height per usable row (rows where every probe measured).
@@ -48,6 +53,11 @@ double block_standard_error(const std::vector<double>& t, const std::vector<doub
 
 RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
                            const StudyConfig& config);
+
+// The probe-mean angle of a run's series over [begin, end] (NaN without a row there): a rest
+// branch's angle over another run's window, its creep.
+double mean_probe_angle(const SeriesTable& series, const std::vector<std::string>& probes,
+                        double begin, double end);
 
 // The angle of the shared rest state: the last window of the relaxation, and its error.
 struct RelaxedAngle {

@@ -2,6 +2,7 @@
 
 #include "study/least_squares_line.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace capsph {
@@ -32,6 +33,33 @@ WindowStatistics window_statistics(const std::vector<double>& t, const std::vect
   w.slope = line.valid ? line.slope : 0;
   w.trend_change = w.slope * (end - begin);
   w.steady = w.samples >= 3 && std::fabs(w.trend_change) < tolerance;
+  return w;
+}
+
+WindowStatistics periodic_window_statistics(const std::vector<double>& t,
+                                            const std::vector<double>& value, double end,
+                                            double period, int periods, double tolerance) {
+  const double begin = end - periods * period;
+  WindowStatistics w = window_statistics(t, value, begin, end, tolerance);
+  std::vector<double> sum(static_cast<std::size_t>(periods), 0.0), centre, mean;
+  std::vector<int> count(static_cast<std::size_t>(periods), 0);
+  for (std::size_t i = 0; i < t.size() && i < value.size(); ++i)
+    if (t[i] >= begin && t[i] <= end && std::isfinite(value[i])) {
+      // The row at `end` itself belongs to the last period.
+      const int k = std::min(periods - 1, static_cast<int>((t[i] - begin) / period));
+      sum[static_cast<std::size_t>(k)] += value[i];
+      ++count[static_cast<std::size_t>(k)];
+    }
+  for (int k = 0; k < periods; ++k)
+    if (count[static_cast<std::size_t>(k)] > 0) {
+      centre.push_back(begin + (k + 0.5) * period);
+      mean.push_back(sum[static_cast<std::size_t>(k)] / count[static_cast<std::size_t>(k)]);
+    }
+  const LeastSquaresLine line = fit_least_squares_line(centre, mean);
+  w.slope = line.valid ? line.slope : 0;
+  w.trend_change = w.slope * (end - begin);
+  w.steady = periods >= 2 && static_cast<int>(mean.size()) == periods && w.samples >= 3 &&
+             std::fabs(w.trend_change) < tolerance;
   return w;
 }
 

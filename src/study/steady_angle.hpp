@@ -3,6 +3,11 @@
 // stopped changing. "Steady" means the least-squares trend of theta over the window changes it
 // by less than a tolerance (degrees) from the window's start to its end: an angle still
 // relaxing towards its dynamic value shows a trend, a steady one only scatter.
+//
+// A contact line moving over the solid lattice sticks and slips with the period L0 / v
+// (docs/tube.md): its angle oscillates by about a degree. Over a window of whole periods the mean
+// averages every phase alike, and the trend is taken from the means of the single periods, so
+// the oscillation itself reads as neither a trend nor a bias.
 #include <vector>
 
 namespace capsph {
@@ -19,5 +24,12 @@ struct WindowStatistics {
 // Statistics of value(t) over the rows with begin <= t <= end.
 WindowStatistics window_statistics(const std::vector<double>& t, const std::vector<double>& value,
                                    double begin, double end, double tolerance);
+
+// The same over `periods` (>= 2) whole periods ending at `end`: mean and spread of the rows, the
+// slope the least-squares line through the period means (each at its period's centre), and
+// steady when that trend changes the value by less than `tolerance` over the window.
+WindowStatistics periodic_window_statistics(const std::vector<double>& t,
+                                            const std::vector<double>& value, double end,
+                                            double period, int periods, double tolerance);
 
 }  // namespace capsph

@@ -3,6 +3,7 @@
 #include "output/run_record.hpp"
 #include "scene/scene_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -62,6 +63,19 @@ StudyRun make_run(const StudyConfig& c, StudyDirection d, bool interfacial, doub
     r.overrides.push_back(std::string("interfacial_viscosity.enabled=") +
                           (interfacial ? "true" : "false"));
   return r;
+}
+
+// Whole stick-slip periods for the theta_d window (StudyRun::lattice_period).
+void set_lattice_window(const StudyConfig& c, double spacing, StudyRun& r) {
+  if (r.rest || !(r.speed > 0) || !(spacing > 0)) return;
+  const double period = spacing / r.speed;
+  const double constant_part = moving_time(c, r.speed) - c.ramp;
+  int periods = std::max(2, static_cast<int>(std::ceil(c.window / period - 1e-9)));
+  if (periods * period > constant_part)
+    periods = static_cast<int>(std::floor(constant_part / period + 1e-9));
+  if (periods < 2) return;
+  r.lattice_period = period;
+  r.window_periods = periods;
 }
 
 }  // namespace
@@ -138,7 +152,10 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
       r.overrides[c.set.size()] = "motion[" + std::to_string(c.motion) + "].velocity=[0.0, 0.0]";
       runs.push_back(r);
     }
-  for (StudyRun& r : runs) r.slip_half_width = half_width;
+  for (StudyRun& r : runs) {
+    r.slip_half_width = half_width;
+    set_lattice_window(c, scene.spacing, r);
+  }
   for (std::size_t i = 0; i < runs.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (runs[i].name == runs[j].name)

@@ -30,6 +30,12 @@ struct StudyRun {
   double motion_stop = 0;  // s, the end of the moving phase
   double end = 0;          // s, the end of the run (motion_stop, or + hold)
   double slip_half_width = 0;  // m, half the distance between the slip probe's faces
+  // The theta_d window: `window_periods` whole stick-slip periods L0 / speed of the contact line
+  // on the solid lattice, the fewest (at least 2) that are as long as the study's window and fit
+  // the constant-speed part; lattice_period 0 (a rest branch, or no 2 periods fit): the study's
+  // window as it is.
+  double lattice_period = 0;  // s
+  int window_periods = 0;
   std::vector<std::string> overrides;  // --set key=value
 };
 

@@ -63,8 +63,9 @@ std::vector<StudyFit> fit_study(const std::vector<StudyRunResult>& results,
       for (const auto& r : results) {
         if (r.run.direction != d || r.run.interfacial != with || r.run.rest) continue;
         if (!r.measured.measured || !r.measured.theta.steady) continue;
+        const double theta_d = r.measured.theta.mean - r.measured.creep;
         const double signed_change =
-            sign * (std::cos(f.theta_s * degree) - std::cos(r.measured.theta.mean * degree));
+            sign * (std::cos(f.theta_s * degree) - std::cos(theta_d * degree));
         if (!(signed_change > 0)) {
           f.wrong_side.push_back(r.run.name);
           continue;
@@ -92,6 +93,27 @@ std::vector<Hysteresis> hysteresis_of(const std::vector<StudyFit>& fits) {
         h.error = std::hypot(a.theta_s_error, r.theta_s_error);
       }
     out.push_back(h);
+  }
+  return out;
+}
+
+std::vector<Hysteresis> moving_hysteresis_of(const std::vector<StudyRunResult>& results) {
+  std::vector<Hysteresis> out;
+  for (const StudyRunResult& a : results) {
+    if (!a.run.quasi_static || a.run.direction != StudyDirection::advancing ||
+        !a.measured.measured)
+      continue;
+    for (const StudyRunResult& r : results)
+      if (r.run.quasi_static && r.run.direction == StudyDirection::receding &&
+          r.run.interfacial == a.run.interfacial && r.measured.measured) {
+        Hysteresis h;
+        h.interfacial = a.run.interfacial;
+        h.valid = true;
+        h.degrees = (a.measured.theta.mean - a.measured.creep) -
+                    (r.measured.theta.mean - r.measured.creep);
+        h.error = std::hypot(a.measured.theta_error, r.measured.theta_error);
+        out.push_back(h);
+      }
   }
   return out;
 }
@@ -133,8 +155,9 @@ std::string study_csv(const std::vector<StudyRunResult>& results, const StudyCon
   std::string out = "# capsph study: one row per run (docs/study.md)\n" +
                     run_info_comment_block(info) +
                     "run,direction,interfacial,quasi_static,rest,substrate_speed,line_speed,ca,"
-                    "theta_static,theta_d_mean,theta_d_std,theta_d_err,theta_d_trend,steady,"
-                    "theta_end,theta_end_err,u_wall,u_centre,slip_length,samples,wall_seconds\n";
+                    "theta_static,theta_d_mean,theta_d_std,theta_d_err,theta_d_trend,theta_d_creep,"
+                    "steady,window_begin,window_end,window_periods,theta_end,theta_end_err,"
+                    "u_wall,u_centre,slip_length,samples,wall_seconds\n";
   for (const auto& r : results) {
     const RunMeasurement& m = r.measured;
     const bool ok = m.measured, moving = ok && !r.run.rest;
@@ -145,7 +168,9 @@ std::string study_csv(const std::vector<StudyRunResult>& results, const StudyCon
            value(moving, m.line_speed) + "," + number(r.capillary_number(config)) + "," +
            value(ok, m.theta_static) + "," + value(moving, m.theta.mean) + "," +
            value(moving, m.theta.std_dev) + "," + value(moving, m.theta_error) + "," +
-           value(moving, m.theta.trend_change) + "," + (moving && m.theta.steady ? "1" : "0") +
+           value(moving, m.theta.trend_change) + "," + value(moving, m.creep) + "," +
+           (moving && m.theta.steady ? "1" : "0") + "," + value(moving, m.theta.begin) + "," +
+           value(moving, m.theta.end) + "," + std::to_string(moving ? r.run.window_periods : 0) +
            "," + value(ok, m.theta_end.mean) + "," + value(ok, m.theta_end_error) + "," +
            value(moving, m.u_wall) + "," + value(moving, m.u_centre) + "," +
            value(moving, m.slip_length) + "," + std::to_string(ok ? m.theta.samples : 0) + "," +
@@ -182,8 +207,8 @@ std::string study_summary(const std::vector<StudyRunResult>& results,
   char line[320];
   o << "capsph study " << config.name << ": " << results.size() << " runs of " << config.scene
     << "\n";
-  o << "  run                              Ca          theta_d (err)    theta_end (err)  steady"
-       "  v (m/s)     slip b (m)\n";
+  o << "  run                              Ca          theta_d (err)   creep  theta_end (err)  "
+       "steady  v (m/s)     slip b (m)\n";
   for (const auto& r : results) {
     const RunMeasurement& m = r.measured;
     if (!r.completed) {
@@ -192,13 +217,13 @@ std::string study_summary(const std::vector<StudyRunResult>& results,
     } else if (!m.measured) {
       std::snprintf(line, sizeof line, "  %-32s not measured\n", r.run.name.c_str());
     } else if (r.run.rest) {
-      std::snprintf(line, sizeof line, "  %-32s %-11s %-16s %6.2f (%.2f)\n", r.run.name.c_str(),
+      std::snprintf(line, sizeof line, "  %-32s %-11s %-21s %6.2f (%.2f)\n", r.run.name.c_str(),
                     "at rest", "", m.theta_end.mean, m.theta_end_error);
     } else {
       std::snprintf(line, sizeof line,
-                    "  %-32s %-11.3e %6.2f (%.2f)    %6.2f (%.2f)    %-6s  %-11.3e %.3e\n",
+                    "  %-32s %-11.3e %6.2f (%.2f)  %+5.2f  %6.2f (%.2f)    %-6s  %-11.3e %.3e\n",
                     r.run.name.c_str(), r.capillary_number(config), m.theta.mean, m.theta_error,
-                    m.theta_end.mean, m.theta_end_error, m.theta.steady ? "yes" : "no",
+                    m.creep, m.theta_end.mean, m.theta_end_error, m.theta.steady ? "yes" : "no",
                     m.line_speed, m.slip_length);
     }
     o << line;
@@ -236,6 +261,12 @@ std::string study_summary(const std::vector<StudyRunResult>& results,
                     "%.2f deg\n", h.interfacial ? "with eta*" : "without eta*", h.degrees, h.error);
       o << line;
     }
+  for (const Hysteresis& h : moving_hysteresis_of(results)) {
+    std::snprintf(line, sizeof line, "hysteresis %s, slow runs in motion (whole lattice periods): "
+                  "%.2f +- %.2f deg\n", h.interfacial ? "with eta*" : "without eta*", h.degrees,
+                  h.error);
+    o << line;
+  }
   std::snprintf(line, sizeof line,
                 "wall time %.1f s; %d runs ran (%d reused), up to %d at once (jobs = %d)\n",
                 timing.wall_seconds, timing.ran, timing.reused, timing.max_parallel, timing.jobs);

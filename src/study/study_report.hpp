@@ -55,6 +55,12 @@ struct Hysteresis {
 };
 std::vector<Hysteresis> hysteresis_of(const std::vector<StudyFit>& fits);
 
+// The same from the slow runs while they move: the advancing minus the receding quasi-static
+// run's theta_d over whole lattice periods (each less its rest drift), errors in quadrature. A
+// hold keeps the phase of the stick-slip at which the move stopped; the moving windows average
+// over it (docs/tube.md).
+std::vector<Hysteresis> moving_hysteresis_of(const std::vector<StudyRunResult>& results);
+
 // The study's settings as TOML (recorded as the `parameters` entry of every file).
 std::string describe_study(const StudyConfig& config);
 

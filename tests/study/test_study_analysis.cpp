@@ -119,6 +119,36 @@ TEST(StudyAnalysis, FitRecoversAKnownLawFromRunResults) {
   EXPECT_NEAR(fits[0].fit.B, B, 1e-10);
 }
 
+// The rest branch's drift over a run's own window (RunMeasurement::creep) comes off theta_d
+// before the fit, as it comes off theta_s: runs built from the law and then drifted by a
+// different creep each give A and B back exactly.
+TEST(StudyAnalysis, TheRestDriftIsRemovedFromThetaD) {
+  const StudyConfig c = config();
+  const double A = 0.5, B = 0.6, theta_s = 64;
+  std::vector<StudyRunResult> results;
+  StudyRunResult qs;
+  qs.run.quasi_static = true;
+  qs.measured.measured = true;
+  qs.measured.theta_end.mean = theta_s;
+  results.push_back(qs);
+  double creep = 0.1;
+  for (double ca : {4e-4, 4e-3, 1.3e-2, 4e-2}) {
+    StudyRunResult r;
+    r.measured.measured = r.measured.theta.steady = true;
+    r.measured.line_speed = ca * c.surface_tension / c.viscosity;
+    r.measured.creep = creep;
+    r.measured.theta.mean =
+        std::acos(std::cos(theta_s * degree) - A * std::pow(ca, B)) / degree + creep;
+    creep += 0.15;
+    results.push_back(r);
+  }
+  const std::vector<StudyFit> fits = fit_study(results, c, RelaxedAngle{});
+  ASSERT_TRUE(fits[0].fit.fitted);
+  EXPECT_EQ(fits[0].fit.points, 4u);
+  EXPECT_NEAR(fits[0].fit.A, A, 1e-9);
+  EXPECT_NEAR(fits[0].fit.B, B, 1e-10);
+}
+
 // theta_s = the hold's angle minus the rest branch's drift; the errors add in quadrature; a
 // receding point above theta_s is on the wrong side: left out, named; the hysteresis is the
 // advancing minus the receding theta_s.

@@ -3,11 +3,14 @@
 // names the file, the line and the dotted key, and says what was expected.
 #include "scene/scene_reader.hpp"
 #include "study/study_file.hpp"
+#include "study/study_plan.hpp"
+#include "support/case_files.hpp"
 #include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 
 namespace {
 
@@ -138,3 +141,43 @@ TEST(StudyFile, UnknownKeyAndBadTables) {
 }
 
 }  // namespace
+
+// The theta_d window of a moving run is whole stick-slip periods L0 / v (study/study_plan.hpp):
+// the fewest, at least 2, as long as `window`, that fit the constant-speed part. The scene's
+// L0 = 50 um; travel 0.2 mm (4 L0), ramp 0.5 ms, window 4 ms.
+TEST(StudyFile, ThetaDWindowsAreWholeLatticePeriods) {
+  capsph::testing::TempDir dir;
+  const std::string path = write(dir, R"([study]
+name = "periods"
+scene = ")" + capsph::testing::repository_path("tests/study/smoke_scene.toml") + R"("
+probes = ["left", "right"]
+viscosity = 0.1
+surface_tension = 0.073
+relax = 0.004
+ramp = 5e-4
+speeds = [3e-2, 9.49e-3, 3e-3]
+travel = 2e-4
+window = 0.004
+directions = ["advancing"]
+interfacial = [true]
+
+[study.quasi_static]
+speed = 3e-4
+hold = 0.004
+)");
+  const std::vector<capsph::StudyRun> runs = capsph::plan_study(read_study_file(path));
+  std::map<std::string, const capsph::StudyRun*> by_name;
+  for (const auto& r : runs) by_name[r.name] = &r;
+  // 30 mm/s: P = 1.67 ms, 3 periods = 5 ms >= 4 ms, inside the 6.42 ms at full speed.
+  EXPECT_NEAR(by_name.at("advancing_eta_v0.03")->lattice_period, 5e-5 / 3e-2, 1e-15);
+  EXPECT_EQ(by_name.at("advancing_eta_v0.03")->window_periods, 3);
+  // 9.49 and 3 mm/s: a period is longer than 4 ms, so the minimum of 2 (10.5 and 33 ms).
+  EXPECT_EQ(by_name.at("advancing_eta_v0.00949")->window_periods, 2);
+  EXPECT_EQ(by_name.at("advancing_eta_v0.003")->window_periods, 2);
+  // 0.3 mm/s: 2 periods of 0.167 s inside the 0.67 s of its move.
+  EXPECT_EQ(by_name.at("advancing_eta_quasi_static")->window_periods, 2);
+  EXPECT_NEAR(by_name.at("advancing_eta_quasi_static")->lattice_period, 5e-5 / 3e-4, 1e-15);
+  // The rest branch does not move: the plain window.
+  EXPECT_EQ(by_name.at("rest_eta")->lattice_period, 0.0);
+  EXPECT_EQ(by_name.at("rest_eta")->window_periods, 0);
+}

@@ -73,3 +73,52 @@ TEST(StudySteadyAngle, TooFewSamplesIsNotSteady) {
 }
 
 }  // namespace
+
+// Rows half a row off the period boundaries (t = (i + 1/2) dt), so that every period holds
+// the same rows whatever the round-off of i dt.
+template <class F>
+Signal sample_between(double dt, double end, F f) {
+  Signal s;
+  for (int i = 0; (i + 0.5) * dt <= end; ++i) {
+    s.t.push_back((i + 0.5) * dt);
+    s.theta.push_back(f((i + 0.5) * dt));
+  }
+  return s;
+}
+
+// A contact line sticking and slipping on the solid lattice: theta = 65 + 1.3 sin(2 pi t / P),
+// 50 rows per period. Over two whole periods the plain trend reads the oscillation as a change
+// of about -12 / (2 pi n) x 1.3 = -1.24 degrees (the least-squares slope of a sine over n
+// periods; -1.20 with these rows), beyond a tolerance of 1: "not steady". The periodic
+// statistics take the trend from the two period means, equal to round-off (the rows of a
+// period sum the sine to zero): steady, at 65.
+TEST(StudySteadyAngle, WholePeriodsAverageAStickSlipOscillation) {
+  const double period = 5e-3, pi = 3.14159265358979323846;
+  const Signal s = sample_between(period / 50, 0.05, [&](double t) {
+    return 65 + 1.3 * std::sin(2 * pi * t / period);
+  });
+  const double end = 8 * period;
+  const auto plain = window_statistics(s.t, s.theta, end - 2 * period, end, 1.0);
+  EXPECT_LT(plain.trend_change, -1.1);
+  EXPECT_FALSE(plain.steady);
+  const auto periodic = capsph::periodic_window_statistics(s.t, s.theta, end, period, 2, 1.0);
+  EXPECT_EQ(periodic.samples, 100u);
+  EXPECT_NEAR(periodic.begin, end - 2 * period, 1e-15);
+  EXPECT_NEAR(periodic.mean, 65.0, 1e-9);
+  EXPECT_NEAR(periodic.trend_change, 0.0, 1e-9);
+  EXPECT_TRUE(periodic.steady);
+}
+
+// A drift under the oscillation is still seen: theta = 60 + k t + sin, k such that the window of
+// three periods changes by 1.5 degrees. Each period's rows sum the sine to zero and centre on
+// the period, so the period means lie on the drift line: the trend is 1.5, above a tolerance
+// of 1.
+TEST(StudySteadyAngle, WholePeriodsStillSeeADrift) {
+  const double period = 2e-3, pi = 3.14159265358979323846, k = 1.5 / (3 * period);
+  const Signal s = sample_between(period / 40, 0.02, [&](double t) {
+    return 60 + k * t + std::sin(2 * pi * t / period);
+  });
+  const auto w = capsph::periodic_window_statistics(s.t, s.theta, 9 * period, period, 3, 1.0);
+  EXPECT_NEAR(w.trend_change, 1.5, 1e-9);
+  EXPECT_FALSE(w.steady);
+}
