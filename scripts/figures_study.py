@@ -6,6 +6,8 @@ python3-matplotlib, -h5py and -numpy.
 
 writes into STUDY_OUT/figures:
   theta_vs_time.png   probe-mean contact angle vs time of every run
+  theta_vs_travel.png the same vs the contact line's travel in lattice spacings, while it moves
+                      (the stick-slip over the solid lattice has a period of one spacing)
   theta_vs_ca.png     dynamic angle vs Ca, with and without the interfacial force (paper Fig. 4a)
   fit_advancing.png   |cos theta_s - cos theta_d| vs Ca with the fitted power laws (Fig. 4b)
   fit_receding.png    the same for receding (Fig. 4c)
@@ -46,21 +48,77 @@ def number(text):
 
 def probe_mean_angle(series_path):
     """Time and probe-mean theta over the rows where every probe measured an angle."""
+    t, theta, _ = probe_mean_series(series_path)
+    return t, theta
+
+
+def probe_mean_series(series_path):
+    """Time, probe-mean theta and probe-mean contact height (None without contact_y columns)
+    over the rows where every probe measured an angle."""
     with open(series_path) as f:
         rows = [line for line in f if not line.startswith("#")]
     if len(rows) < 2:
-        return None, None
+        return None, None, None
     data = np.genfromtxt(rows, delimiter=",", names=True)
     probes = [n[len("theta_"):] for n in data.dtype.names if n.startswith("theta_")]
     if not probes:
-        return None, None
+        return None, None, None
     ok = np.ones(len(data), dtype=bool)
     for p in probes:
         ok &= np.isfinite(data["theta_" + p])
         if "fit_points_" + p in data.dtype.names:
             ok &= data["fit_points_" + p] > 0
     theta = np.mean([data["theta_" + p] for p in probes], axis=0)
-    return data["time"][ok], theta[ok]
+    height = None
+    if all("contact_y_" + p in data.dtype.names for p in probes):
+        height = np.mean([data["contact_y_" + p] for p in probes], axis=0)[ok]
+    return data["time"][ok], theta[ok], height
+
+
+def lattice_spacing(out, run):
+    """L0 of a run, from the resolved parameters its run.toml records (None if unreadable)."""
+    try:
+        import tomllib
+        with open(os.path.join(out, "runs", run, "run.toml"), "rb") as f:
+            parameters = tomllib.loads(tomllib.load(f)["run"]["parameters"])
+        return float(parameters["discretisation"]["spacing"])
+    except (ImportError, OSError, KeyError, ValueError):
+        return None
+
+
+def theta_vs_travel(out, runs, figures):
+    """The angle while the line moves, against its travel along the wall in spacings: the
+    stick-slip over the solid lattice shows as an oscillation of period one spacing."""
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    drawn = 0
+    speeds = sorted({number(r["substrate_speed"]) for r in runs if r.get("rest", "0") == "0"})
+    for r in runs:
+        if r.get("rest", "0") == "1" or not math.isfinite(number(r.get("window_end", "nan"))):
+            continue
+        # Red advancing, blue receding, darker the faster.
+        shade = 0.35 + 0.6 * speeds.index(number(r["substrate_speed"])) / max(1, len(speeds) - 1)
+        colour = (plt.cm.Reds if r["direction"] == "advancing" else plt.cm.Blues)(shade)
+        spacing = lattice_spacing(out, r["run"])
+        t, theta, y = probe_mean_series(os.path.join(out, "runs", r["run"], "series.csv"))
+        if spacing is None or t is None or y is None or len(t) == 0:
+            continue
+        moving = t <= number(r["window_end"])
+        travel = np.abs(y[moving] - y[moving][0]) / spacing
+        style = "-" if r["interfacial"] == "1" else "--"
+        ax.plot(travel, theta[moving], style, color=colour, lw=0.8, label=r["run"])
+        drawn += 1
+    if not drawn:
+        plt.close(fig)
+        return
+    ax.set_xlabel("contact-line travel along the wall / L0")
+    ax.set_ylabel("probe-mean angle (deg)")
+    ax.set_title("moving phase; red advancing, blue receding, darker faster; "
+                 "solid: with eta*, dashed: without", fontsize=9)
+    ax.grid(alpha=0.3)
+    if drawn <= 16:
+        ax.legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    save(fig, os.path.join(figures, "theta_vs_travel.png"))
 
 
 def theta_d(r):
@@ -191,6 +249,7 @@ def main():
     runs = read_csv(os.path.join(out, "study.csv"))
     fits = read_csv(os.path.join(out, "fits.csv"))
     theta_vs_time(out, runs, figures)
+    theta_vs_travel(out, runs, figures)
     theta_vs_ca(runs, figures)
     for direction in ("advancing", "receding"):
         fit_figure(runs, fits, direction, figures)
