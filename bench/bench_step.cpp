@@ -11,6 +11,11 @@
 // tube_step: one step of cases/tube_quick.toml (L0 = 50 um, the spline pair force over 6 L0,
 // the tube's walls, the smooth interfacial force and Morris viscosity) with its column widened and heightened to
 // about N particles at the case's own spacing, so the work per particle stays the case's.
+// tube_case_step/quick and /paper: the tube case files as they are (cases/tube_quick.toml, 2016
+// particles at L0 = 50 um; cases/tube_paper.toml, 5760 at 25 um), one step as a run takes it,
+// the neighbour list kept while no particle has moved half the skin; /quick_rebuilt and
+// /paper_rebuilt: the same with no skin, the list rebuilt every step, so the difference is
+// the cost of a rebuild (binning, reorder, partner data, contact lists) per step.
 // On a GPU the sizes go on to 4e6 (docs/cuda.md).
 #include "lattice_setup.hpp"
 #include "scene/particle_builder.hpp"
@@ -118,8 +123,24 @@ void tube_step(benchmark::State& st) {
   scene_step(st, tube_scene(static_cast<int>(st.range(0))));
 }
 
+void tube_case_step(benchmark::State& st, const std::string& file, const bool rebuilt) {
+  std::vector<std::string> overrides;
+  if (rebuilt) overrides.push_back("discretisation.skin_over_spacing=0");
+  const Scene scene = read_scene(std::string(CAPSPH_CASES_DIR) + "/" + file, overrides);
+  scene_step(st, scene);
+  st.counters["steps/s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(tube_case_step, quick, std::string("tube_quick.toml"), false)
+    ->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tube_case_step, quick_rebuilt, std::string("tube_quick.toml"), true)
+    ->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tube_case_step, paper, std::string("tube_paper.toml"), false)
+    ->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tube_case_step, paper_rebuilt, std::string("tube_paper.toml"), true)
+    ->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(dam_break_step)->Apply(dam_break_sizes);
 BENCHMARK(dam_break_step_morris)->Apply(dam_break_sizes);
 BENCHMARK_CAPTURE(dam_break_step_in, mixed, std::string("mixed"))->Apply(dam_break_sizes);

@@ -209,15 +209,15 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
   };
 
   try {
-    if (options.restart) {
-      sim.emplace(scene, run.state, run.solver);  // the t = 0 sample was taken before
-    } else if (!options.start_from.empty()) {
+    if (options.restart || !options.start_from.empty())
       sim.emplace(scene, run.state, run.solver);
-      sample(true);
-    } else {
+    else
       sim.emplace(scene, run.state);
-      sample(true);
-    }
+    // The simulation holds its own copy of the state, and a checkpoint takes the state from it:
+    // keeping the initial one would cost its 108 B per particle for the whole run (and add to
+    // the peak while the first snapshot is written; docs/performance.md, Memory).
+    run.state = ParticleState<Kokkos::HostSpace>();
+    if (!options.restart) sample(true);  // a restart's t = 0 sample was taken before
     while (sim->time() < scene.end_time * (1 - 1e-12) &&
            (scene.max_steps < 0 || sim->steps() < scene.max_steps)) {
       // A stop request is honoured here, at the end of the previous step.
