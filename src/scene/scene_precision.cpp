@@ -1,8 +1,8 @@
 #include "scene/scene_precision.hpp"
 
+#include "core/time_step.hpp"
 #include "scene/scene_reader.hpp"
 #include "scene/scene_toml.hpp"
-#include "solver/time_step.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,13 +1,13 @@
 #pragma once
 // A running WCSPH simulation of one scene on one Kokkos backend: owns the particle state, the
 // neighbour search and the clock, and advances the state by kick-drift-kick steps.
+#include "core/time_step.hpp"
 #include "eos/material_params.hpp"
 #include "forces/partner_data.hpp"
 #include "motion/prescribed_motion.hpp"
 #include "neighbours/cell_list.hpp"
 #include "neighbours/contact_lists.hpp"
 #include "scene/scene.hpp"
-#include "solver/time_step.hpp"
 #include "state/particle_state.hpp"
 
 #include <memory>

@@ -1,4 +1,4 @@
-// The interfacial drag's time-step limit (solver/time_step.hpp, docs/walls.md): dt <= 0.5 / k with
+// The interfacial drag's time-step limit (core/time_step.hpp, docs/walls.md): dt <= 0.5 / k with
 // k = 2 eta* N / m the largest drag rate on a liquid particle, N the smooth form's contact count
 // N_c or, per pair, the bound pi (L0^S / L0 + 1/sqrt(2))^2 on the partners within L0^S; the
 // limit binds when eta* is large enough. Computed from the scene the Simulation runs; compared

@@ -1,4 +1,4 @@
-#include "solver/time_step.hpp"
+#include "core/time_step.hpp"
 
 #include <cmath>
 
