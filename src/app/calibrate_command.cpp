@@ -1,7 +1,7 @@
 #include "app/calibrate_command.hpp"
 
-#include "analysis/calibration_sigma.hpp"
-#include "analysis/calibration_theta.hpp"
+#include "calibration/calibration_sigma.hpp"
+#include "calibration/calibration_theta.hpp"
 #include "core/execution_spaces.hpp"
 #include "core/physics_revision.hpp"
 #include "core/version.hpp"
@@ -72,7 +72,7 @@ std::string calibration_toml(const SigmaCalibration& c, const std::string& key,
   return o.str();
 }
 
-// ---- Contact angle (analysis/calibration_theta.hpp) ----
+// ---- Contact angle (calibration/calibration_theta.hpp) ----
 
 // A sessile scene: no fluid disc to make Laplace drops of, but a solid to wet.
 bool is_sessile_scene(const Scene& scene) {

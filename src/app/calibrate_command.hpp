@@ -1,7 +1,7 @@
 #pragma once
 // `capsph calibrate SCENE`: the surface-tension calibration of a pair-force set-up from Laplace
-// drops (analysis/calibration_sigma.hpp), or with --contact-angle the static contact angle
-// against the liquid-solid strength from sessile drops (analysis/calibration_theta.hpp), written
+// drops (calibration/calibration_sigma.hpp), or with --contact-angle the static contact angle
+// against the liquid-solid strength from sessile drops (calibration/calibration_theta.hpp), written
 // to a calibration file that is reused while its inputs (resolved scene, radii or ratios and
 // branch, code version) are unchanged.
 //

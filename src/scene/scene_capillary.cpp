@@ -1,7 +1,7 @@
 #include "scene/scene_capillary.hpp"
 
-#include "analysis/calibration_sigma.hpp"
-#include "analysis/calibration_theta.hpp"
+#include "scene/pair_force_continuum.hpp"
+#include "calibration/calibration_theta.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -87,7 +87,7 @@ void read_pair_force(const Table& top, Scene& scene) {
     pf.strength[ab] = pf.strength[ba] = strength;
     given[ab] = given[ba] = 1;
   }
-  // A contact angle: s_ls from a sessile-drop calibration of this liquid (analysis/
+  // A contact angle: s_ls from a sessile-drop calibration of this liquid (calibration/
   // calibration_theta.hpp), interpolated in cos theta between its measured ratios s_ls/s_ll.
   for (const std::size_t k : by_angle) {
     const Table& e = entries[k];

@@ -1,9 +1,9 @@
 // The drop measurements (analysis/drop_analysis.hpp) and the continuum estimates of the
-// calibration (analysis/calibration_sigma.hpp) on synthetic particle states whose answers are
+// calibration (calibration/calibration_sigma.hpp) on synthetic particle states whose answers are
 // known: lattice discs, squares and ellipses at rest with a prescribed pressure. Host only, no
 // time stepping; the physics tests of this folder rely on these.
-#include "analysis/calibration_sigma.hpp"
 #include "analysis/drop_analysis.hpp"
+#include "calibration/calibration_sigma.hpp"
 
 #include <gtest/gtest.h>
 

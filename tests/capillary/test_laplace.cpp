@@ -10,7 +10,7 @@
 // away from the surface (the interior pressure is uniform to 1 % there, docs/capillary.md); a
 // coarser L0 at the same R/L0 costs as many steps (the time step scales with L0), so this is the
 // cheapest series that measures sigma. 2500 particles, 1750 steps per drop: ~15 s on one core.
-#include "analysis/calibration_sigma.hpp"
+#include "calibration/calibration_sigma.hpp"
 #include "scene/scene_reader.hpp"
 #include "support/backends.hpp"
 #include "support/case_files.hpp"

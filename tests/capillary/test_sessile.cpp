@@ -15,7 +15,7 @@
 // The calibration file: write/read round trip, the inversion, and a corpus of malformed files
 // (tests/capillary/bad_calibration/: each names the key its error must name in its first line,
 // "# expect: KEY"; "# request: DEGREES" asks a valid file for an angle).
-#include "analysis/calibration_theta.hpp"
+#include "calibration/calibration_theta.hpp"
 #include "scene/scene_reader.hpp"
 #include "support/backends.hpp"
 #include "support/case_files.hpp"

@@ -2,7 +2,7 @@
 // with [pair_force] calibration_ratio) must produce the strength whose continuum surface tension
 // times the ratio is the requested sigma, and for the cases' spline at the Laplace calibration
 // ratio 1.027 the strength the drop cases use (3.72e-2 N/m, docs/capillary.md; 3 digits given).
-#include "analysis/calibration_sigma.hpp"
+#include "calibration/calibration_sigma.hpp"
 #include "scene/scene_reader.hpp"
 #include "support/case_files.hpp"
 

@@ -1,6 +1,6 @@
 // The contact-angle calibration file (TOML) that `capsph calibrate --contact-angle` writes and
 // scenes read through [[pair_force.strength]] contact_angle / calibration.
-#include "analysis/calibration_theta.hpp"
+#include "calibration/calibration_theta.hpp"
 
 #include "scene/utf8_check.hpp"
 

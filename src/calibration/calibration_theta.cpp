@@ -1,4 +1,4 @@
-#include "analysis/calibration_theta.hpp"
+#include "calibration/calibration_theta.hpp"
 
 #include "analysis/liquid_field.hpp"
 #include "core/execution_spaces.hpp"

@@ -7,23 +7,15 @@
 // a pair-force shape, range, kernel and resolution actually produce differs by a factor of
 // order 1. calibrate_surface_tension() measures it: it runs circular drops of several radii,
 // fits the interior pressure against 1/R (2D Laplace: P_in = sigma/R, vacuum outside) and
-// returns measured / estimated. strength_for_surface_tension() then turns a physical sigma
-// (N/m) into the strength s that produces it at that shape and resolution. docs/capillary.md
-// gives the measured ratios for the cases of this repository.
+// returns measured / estimated. strength_for_surface_tension() (scene/pair_force_continuum.hpp)
+// then turns a physical sigma (N/m) into the strength s that produces it at that shape and
+// resolution. docs/capillary.md gives the measured ratios for the cases of this repository.
 #include "analysis/drop_analysis.hpp"
-#include "scene/scene.hpp"
+#include "scene/pair_force_continuum.hpp"
 
 #include <vector>
 
 namespace capsph {
-
-// Continuum estimates for a pair force of strength `strength` (N/m) at n = 1/spacing^2:
-// surface tension (N/m) and cohesive virial pressure (P_vir = (pi n^2/2) s int r^2 F dr, Pa;
-// negative for a cohesive force), by quadrature of the shape as coded in
-// kernels/forces/pair_force_shapes.hpp. For the cosine: sigma = 0.04757 n^2 s h_p^4,
-// P_vir = -6.38 sigma / h_p.
-Real continuum_surface_tension(const PairForce& pair_force, Real spacing, Real strength);
-Real continuum_virial_pressure(const PairForce& pair_force, Real spacing, Real strength);
 
 struct CalibrationSettings {
   // Drop radii (m); empty: 12, 18 and 24 spacings (the smallest keeps its core, R/2, more than
@@ -65,10 +57,5 @@ struct SigmaCalibration {
 template <class ExecSpace>
 SigmaCalibration calibrate_surface_tension(const Scene& scene,
                                            const CalibrationSettings& settings = {});
-
-// The liquid-liquid strength s (N/m) whose measured surface tension is sigma (N/m), at a
-// shape, range, kernel and spacing whose calibration ratio (measured / estimated) is `ratio`.
-Real strength_for_surface_tension(Real sigma, const PairForce& pair_force, Real spacing,
-                                  Real ratio);
 
 }  // namespace capsph

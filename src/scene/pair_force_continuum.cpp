@@ -1,0 +1,58 @@
+#include "scene/pair_force_continuum.hpp"
+
+#include "forces/pair_force_shapes.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace capsph {
+
+namespace {
+
+constexpr Real pi = 3.14159265358979323846;
+
+// int_0^range r^k F(r)/s dr by the midpoint rule (the shapes have kinks, no singularities).
+Real shape_moment(const PairForce& pf, int k) {
+  const CosinePairForce cosine(pf.range);
+  const SplinePairForce spline(pf.range, pf.spline_ratio, pf.spline_repulsion,
+                               pf.spline_attraction);
+  const int n = 20000;
+  const Real dr = pf.range / n;
+  Real sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const Real r = (i + 0.5) * dr;
+    const Real f = pf.shape == PairForceShape::spline ? spline.value(r) : cosine.value(r);
+    sum += std::pow(r, k) * f * dr;
+  }
+  return sum;
+}
+
+}  // namespace
+
+void check_pair_force(const PairForce& pf) {
+  if (pf.shape == PairForceShape::none || !(pf.range > 0))
+    throw std::invalid_argument("surface-tension calibration: the scene has no pair force");
+}
+
+Real continuum_surface_tension(const PairForce& pf, Real spacing, Real strength) {
+  check_pair_force(pf);
+  const Real n = 1 / (spacing * spacing);
+  return -(n * n / 3) * strength * shape_moment(pf, 3);
+}
+
+Real continuum_virial_pressure(const PairForce& pf, Real spacing, Real strength) {
+  check_pair_force(pf);
+  const Real n = 1 / (spacing * spacing);
+  return (pi * n * n / 2) * strength * shape_moment(pf, 2);
+}
+
+Real strength_for_surface_tension(Real sigma, const PairForce& pf, Real spacing, Real ratio) {
+  const Real per_unit = continuum_surface_tension(pf, spacing, 1);
+  if (!(per_unit > 0))
+    throw std::invalid_argument(
+        "the pair-force shape gives no positive surface tension for a positive strength");
+  if (!(ratio > 0)) throw std::invalid_argument("the calibration ratio must be positive");
+  return sigma / (per_unit * ratio);
+}
+
+}  // namespace capsph
