@@ -2,13 +2,13 @@
 
 #include "calibration/calibration_sigma.hpp"
 #include "calibration/calibration_theta.hpp"
+#include "calibration/scene_calibration.hpp"
 #include "core/execution_spaces.hpp"
 #include "core/physics_revision.hpp"
 #include "core/version.hpp"
 #include "output/atomic_file.hpp"
 #include "output/run_record.hpp"
 #include "scene/scene_description.hpp"
-#include "scene/scene_reader.hpp"
 
 #include <toml.hpp>
 
@@ -231,7 +231,7 @@ int calibrate_contact_angle_command(const CalibrateArguments& args, const Scene&
 }  // namespace
 
 int calibrate_command(const CalibrateArguments& args, std::ostream& out) {
-  const Scene scene = read_scene(args.scene, args.overrides);
+  const Scene scene = read_calibrated_scene(args.scene, args.overrides);
   if (args.contact_angle || is_sessile_scene(scene))
     return calibrate_contact_angle_command(args, scene, out);
   const std::string inputs = inputs_of(scene, args.radii);

@@ -16,6 +16,7 @@
 #include "app/choose_command.hpp"
 #include "app/study_command.hpp"
 #include "app/study_ranks.hpp"
+#include "calibration/scene_calibration.hpp"
 #include "core/backend.hpp"
 #include "core/kokkos_compat.hpp"
 #include "core/physics_revision.hpp"
@@ -109,7 +110,7 @@ std::string output_directory(const RunArguments& args, const capsph::Scene& scen
 int run_command(const RunArguments& args, const std::string& command_line) {
   capsph::Backend backend = capsph::available_backends().front();
   if (!args.backend.empty()) backend = capsph::parse_backend(args.backend);
-  const capsph::Scene scene = capsph::read_scene(args.scene, args.overrides);
+  const capsph::Scene scene = capsph::read_calibrated_scene(args.scene, args.overrides);
   capsph::RunOptions options;
   options.output_dir = output_directory(args, scene);
   options.backend = backend;

@@ -3,6 +3,7 @@
 #include "app/share_path.hpp"
 #include "app/study_distribution.hpp"
 #include "app/study_ranks.hpp"
+#include "calibration/scene_calibration.hpp"
 #include "core/backend.hpp"
 #include "output/atomic_file.hpp"
 #include "output/run_info.hpp"
@@ -92,13 +93,13 @@ StudyInputs read_inputs(const StudyArguments& args) {
   in.runs = plan_study(in.config);
   in.warnings = study_protocol_warnings(in.config);
   for (const StudyRun& r : in.runs) {
-    const Scene scene = read_scene(in.config.scene, r.overrides);
+    const Scene scene = read_calibrated_scene(in.config.scene, r.overrides);
     in.parameters.push_back(describe_scene(scene));
     in.scene_text = scene.text;
     in.scene_name = scene.name;
   }
   in.relaxation = plan_relaxation(in.config);
-  in.relax_parameters = describe_scene(read_scene(in.config.scene, in.relaxation.overrides));
+  in.relax_parameters = describe_scene(read_calibrated_scene(in.config.scene, in.relaxation.overrides));
   return in;
 }
 

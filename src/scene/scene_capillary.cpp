@@ -1,10 +1,9 @@
 #include "scene/scene_capillary.hpp"
 
 #include "scene/pair_force_continuum.hpp"
-#include "calibration/calibration_theta.hpp"
 
-#include <cmath>
 #include <filesystem>
+#include <limits>
 
 namespace capsph::detail {
 
@@ -89,6 +88,8 @@ void read_pair_force(const Table& top, Scene& scene) {
   }
   // A contact angle: s_ls from a sessile-drop calibration of this liquid (calibration/
   // calibration_theta.hpp), interpolated in cos theta between its measured ratios s_ls/s_ll.
+  // The file is read by the calibration step (calibration/scene_calibration.hpp); until then
+  // s_ls is NaN, which no run accepts.
   for (const std::size_t k : by_angle) {
     const Table& e = entries[k];
     const int a = material_named(e, "a", scene), b = material_named(e, "b", scene);
@@ -97,28 +98,21 @@ void read_pair_force(const Table& top, Scene& scene) {
     if (!given[aa] || !(s_ll > 0))
       e.fail("a", "a contact angle needs the strength of '" + scene.materials[a].name +
                       "' with itself (s or surface_tension), positive");
-    const Real degrees = e.real("contact_angle", Range::closed(0, 180), "degrees");
+    ContactAngleStrength angle;
+    angle.liquid = a;
+    angle.solid = b;
+    angle.degrees = e.real("contact_angle", Range::closed(0, 180), "degrees");
     std::filesystem::path file = e.string("calibration");
     if (file.is_relative()) file = std::filesystem::path(scene.file).parent_path() / file;
-    ThetaCalibration cal;
-    try {
-      cal = read_theta_calibration(file.string());
-    } catch (const std::invalid_argument& err) {
-      e.fail("calibration", err.what());
-    }
-    if (std::fabs(cal.liquid_strength - s_ll) > 1e-3 * s_ll)
-      e.fail("contact_angle", "the calibration " + file.string() + " was made for s_ll = " +
-                                  format_real(cal.liquid_strength) + " N/m, the scene's is " +
-                                  format_real(s_ll) + " N/m: recalibrate with this liquid");
-    Real s_ls = 0;
-    try {
-      s_ls = strength_for_contact_angle(cal, degrees, s_ll);
-    } catch (const std::invalid_argument& err) {
-      e.fail("contact_angle", err.what());
-    }
+    angle.calibration = file.string();
+    angle.angle_where = locate(e.context(), e.find("contact_angle"), e.key_path("contact_angle"),
+                               &angle.angle_override);
+    angle.calibration_where = locate(e.context(), e.find("calibration"),
+                                     e.key_path("calibration"), &angle.calibration_override);
+    pf.uncalibrated.push_back(angle);
     const std::size_t ab = static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b);
     const std::size_t ba = static_cast<std::size_t>(b) * n + static_cast<std::size_t>(a);
-    pf.strength[ab] = pf.strength[ba] = s_ls;
+    pf.strength[ab] = pf.strength[ba] = std::numeric_limits<Real>::quiet_NaN();
   }
   if (pf.range > scene.domain.xmax - scene.domain.xmin)
     t.fail("range", "the pair-force range " + format_real(pf.range) +

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 namespace capsph {
 
@@ -98,6 +99,11 @@ void describe_shape(std::ostream& o, const Block& b) {
 }  // namespace
 
 std::string describe_scene(const Scene& s) {
+  // A strength still asked for as an angle has no value to record (scene/scene.hpp).
+  if (!s.pair_force.uncalibrated.empty())
+    throw std::logic_error("describe_scene: " + s.pair_force.uncalibrated.front().angle_where.key +
+                           " is not calibrated yet (apply_scene_calibrations, "
+                           "calibration/scene_calibration.hpp)");
   std::ostringstream o;
   o << "# Resolved scene parameters (SI units), defaults included.\n";
   o << comment("file: " + s.file);

@@ -1,7 +1,7 @@
 #include "tradeoff/tradeoff_choice.hpp"
 
+#include "calibration/scene_calibration.hpp"
 #include "scene/scene_description.hpp"
-#include "scene/scene_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -103,7 +103,7 @@ std::vector<std::string> staleness(const TradeoffProblem& problem, int physics_r
                            ? ": the physics changed since"
                            : ": the table is newer than this capsph"));
   try {
-    Scene scene = read_scene(problem.scene, problem.overrides);
+    Scene scene = read_calibrated_scene(problem.scene, problem.overrides);
     const auto here = physics_lines(describe_scene(scene));
     const auto table = physics_lines(problem.model);
     if (here != table)

@@ -16,6 +16,8 @@
 // (tests/capillary/bad_calibration/: each names the key its error must name in its first line,
 // "# expect: KEY"; "# request: DEGREES" asks a valid file for an angle).
 #include "calibration/calibration_theta.hpp"
+#include "calibration/scene_calibration.hpp"
+#include "scene/scene_description.hpp"
 #include "scene/scene_reader.hpp"
 #include "support/backends.hpp"
 #include "support/case_files.hpp"
@@ -25,6 +27,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 namespace {
 
@@ -141,7 +144,9 @@ TEST(ThetaCalibrationFile, SceneAsksForAnAngle) {
     t.replace(at, old_entry.size(),
               "{ a = \"liquid\", b = \"solid\", contact_angle = " + degrees +
                   ", calibration = \"theta.toml\" }");
-    return parse_scene(t, (dir.path() / "sessile.toml").string());
+    Scene scene = parse_scene(t, (dir.path() / "sessile.toml").string());
+    apply_scene_calibrations(scene);
+    return scene;
   };
   const Scene scene = scene_for("65.0");
   const double s_ll = scene.pair_force.strength[0];
@@ -155,6 +160,32 @@ TEST(ThetaCalibrationFile, SceneAsksForAnAngle) {
     const std::string what = e.what();
     EXPECT_NE(what.find("sessile.toml"), std::string::npos) << what;
     EXPECT_NE(what.find("contact_angle"), std::string::npos) << what;
+  }
+}
+
+// Reading a scene reads no calibration (calibration/scene_calibration.hpp): the reader leaves
+// the angle's strength pending (NaN, which describe_scene refuses to record) even when the
+// file does not exist; the calibration step then fails at the scene's `calibration` key.
+TEST(ThetaCalibrationFile, ReadingASceneReadsNoCalibration) {
+  std::string text = capsph::testing::read_text(capsph::testing::case_path("sessile_drop.toml"));
+  const std::string old_entry = "{ a = \"liquid\", b = \"solid\", s = 2.511e-2 }";
+  const auto at = text.find(old_entry);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, old_entry.size(),
+               "{ a = \"liquid\", b = \"solid\", contact_angle = 65.0, "
+               "calibration = \"no_such_calibration.toml\" }");
+  Scene scene = parse_scene(text, "sessile.toml");
+  ASSERT_EQ(scene.pair_force.uncalibrated.size(), 1u);
+  EXPECT_TRUE(std::isnan(scene.pair_force.strength[1]));
+  EXPECT_THROW(describe_scene(scene), std::logic_error);
+  try {
+    apply_scene_calibrations(scene);
+    FAIL() << "a missing calibration file was accepted";
+  } catch (const SceneError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("sessile.toml:"), std::string::npos) << what;
+    EXPECT_NE(what.find("pair_force.strength[2].calibration"), std::string::npos) << what;
+    EXPECT_NE(what.find("no_such_calibration.toml"), std::string::npos) << what;
   }
 }
 

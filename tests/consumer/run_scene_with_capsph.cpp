@@ -1,11 +1,11 @@
 // Runs a scene through the installed capsph library, as another project would use it:
 //   run_scene_with_capsph SCENE OUTPUT_DIR [key=value ...]
-// reads the scene with the overrides, runs it to its end on the default backend with the
+// reads the scene with the overrides and calibrates it (docs/architecture.md), runs it to its end on the default backend with the
 // library's run driver (snapshots, series, run record, checkpoint in OUTPUT_DIR) and exits 0
 // only if the run completed.
+#include "calibration/scene_calibration.hpp"
 #include "core/backend.hpp"
 #include "core/kokkos_compat.hpp"
-#include "scene/scene_reader.hpp"
 #include "solver/run_driver.hpp"
 
 #include <exception>
@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   int rc = 1;
   try {
     const std::vector<std::string> overrides(argv + 3, argv + argc);
-    const capsph::Scene scene = capsph::read_scene(argv[1], overrides);
+    const capsph::Scene scene = capsph::read_calibrated_scene(argv[1], overrides);
     capsph::RunOptions options;
     options.output_dir = argv[2];
     options.backend = capsph::available_backends().front();
