@@ -1,6 +1,6 @@
 # Installation and the CMake package: `cmake --install BUILD --prefix PREFIX` gives
 #   PREFIX/bin/capsph                         the program
-#   PREFIX/lib/libcapsph_core.a               the library (and every other exported target)
+#   PREFIX/lib/libcapsph_<layer>.a            the library, one archive per layer
 #   PREFIX/include/capsph/...                 the headers of src/ and kernels/, as the sources
 #                                             include them ("solver/run_driver.hpp")
 #   PREFIX/lib/cmake/capsph/                  capsphConfig.cmake: find_package(capsph) gives
@@ -11,10 +11,14 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# The exported targets, one per line: capsph_<name> is exported as capsph::<name>. A new library
-# target (e.g. a layer split out of capsph_core) is one more line here.
+# The exported targets: capsph_<name> is exported as capsph::<name>. capsph::core is the whole
+# library; the layers it links (src/CMakeLists.txt, docs/architecture.md) are exported too, as
+# capsph::base (src/core), capsph::state, ..., capsph::tradeoff, for a consumer that needs only
+# the lower layers.
+get_property(capsph_layer_targets GLOBAL PROPERTY CAPSPH_LAYER_TARGETS)
 set(CAPSPH_EXPORTED_TARGETS
   capsph_core
+  ${capsph_layer_targets}
   capsph   # the program, as capsph::capsph (its path: $<TARGET_FILE:capsph::capsph>)
 )
 

@@ -124,6 +124,17 @@ foreach(preset quick paper)
            COMMAND $<TARGET_FILE:capsph> study ${CMAKE_SOURCE_DIR}/cases/study_${preset}.toml
                    --check)
 endforeach()
+# The layers (docs/architecture.md, scripts/check_layers): no #include and no symbol of a library
+# reaches a higher layer (the build checks both too), and the check itself fails on small trees
+# and libraries with an upward dependency and passes them without (about 1 s together).
+get_property(capsph_layer_libraries GLOBAL PROPERTY CAPSPH_LAYER_LIBRARIES)
+add_test(NAME layers.includes COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_layers)
+add_test(NAME layers.symbols COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_layers
+                                     --symbols ${capsph_layer_libraries})
+add_test(NAME layers.check
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.py
+                 ${CMAKE_SOURCE_DIR}/scripts/check_layers ${CMAKE_CXX_COMPILER} ${CMAKE_AR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/layers_check)
 # The installed CMake package as another project uses it (tests/consumer, cmake/CapsphInstall.cmake):
 # `cmake --install` into a temporary prefix, the consumer configured and built against it alone,
 # a scene run through capsph::core and compared bit for bit with the installed program's run
