@@ -7,7 +7,8 @@
 # scripts/check_layers (ctest layers.includes, layers.symbols) refuses an #include of a higher
 # layer and an object file that needs a symbol only a higher layer defines. capsph_core links
 # every layer: the library as tests, benchmarks and installed consumers use it (capsph::core).
-set(CAPSPH_LAYERS core state neighbours kernels scene output analysis solver calibration study tradeoff app)
+set(CAPSPH_LAYERS core state neighbours kernels scene output analysis solver calibration study
+    tradeoff app)
 
 # capsph_add_layer(NAME [DEPENDS layer...] [LINK package-target...]): the library of layer NAME
 # from src/NAME/**.cpp, or an INTERFACE library for a header-only layer. Its target is
@@ -110,7 +111,8 @@ if(Python3_Interpreter_FOUND)
     COMMENT "capsph layer check (docs/architecture.md)" VERBATIM)
   add_custom_target(capsph_layer_check ALL DEPENDS ${CMAKE_BINARY_DIR}/layers_checked.stamp)
 else()
-  message(WARNING "capsph: no python3: the build does not run the layer check (scripts/check_layers)")
+  message(WARNING "capsph: no python3, so the build does not run the layer check "
+                  "(scripts/check_layers)")
 endif()
 
 # Eigen's AVX-512 reductions (used where -march=native has AVX-512) trip GCC 12's

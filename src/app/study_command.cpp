@@ -99,7 +99,8 @@ StudyInputs read_inputs(const StudyArguments& args) {
     in.scene_name = scene.name;
   }
   in.relaxation = plan_relaxation(in.config);
-  in.relax_parameters = describe_scene(read_calibrated_scene(in.config.scene, in.relaxation.overrides));
+  in.relax_parameters =
+      describe_scene(read_calibrated_scene(in.config.scene, in.relaxation.overrides));
   return in;
 }
 

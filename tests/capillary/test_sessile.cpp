@@ -184,7 +184,7 @@ TEST(ThetaCalibrationFile, ReadingASceneReadsNoCalibration) {
   } catch (const SceneError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("sessile.toml:"), std::string::npos) << what;
-    EXPECT_NE(what.find("pair_force.strength[2].calibration"), std::string::npos) << what;
+    EXPECT_NE(what.find("pair_force.strength[1].calibration"), std::string::npos) << what;
     EXPECT_NE(what.find("no_such_calibration.toml"), std::string::npos) << what;
   }
 }

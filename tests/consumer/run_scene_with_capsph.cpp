@@ -1,8 +1,8 @@
 // Runs a scene through the installed capsph library, as another project would use it:
 //   run_scene_with_capsph SCENE OUTPUT_DIR [key=value ...]
-// reads the scene with the overrides and calibrates it (docs/architecture.md), runs it to its end on the default backend with the
-// library's run driver (snapshots, series, run record, checkpoint in OUTPUT_DIR) and exits 0
-// only if the run completed.
+// reads the scene with the overrides and calibrates it (docs/architecture.md), runs it to its
+// end on the default backend with the library's run driver (snapshots, series, run record,
+// checkpoint in OUTPUT_DIR) and exits 0 only if the run completed.
 #include "calibration/scene_calibration.hpp"
 #include "core/backend.hpp"
 #include "core/kokkos_compat.hpp"
