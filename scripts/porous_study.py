@@ -3,15 +3,19 @@
 and the grain pack, for each wall option.
 
     /usr/bin/python3 scripts/porous_study.py jurin    [--walls ext,dyn] [--out output/porous]
+        [--angles 65,120] [--set time.end=0.06]
     /usr/bin/python3 scripts/porous_study.py washburn [--walls ext,ext_ns,dyn]
     /usr/bin/python3 scripts/porous_study.py pack     [--walls ext]
         [--jobs 2] [--capsph build/capsph] [--analyse-only]
 
 Each variant runs once (`capsph run`, one OpenMP thread, `nice`, `--jobs` at a time) into
 OUT/<case>/<variant>; a variant whose run.toml exists is not run again. The tables (CSV and
-Markdown) and figures go to OUT/<case>/. A wall option is an entry of WALLS below: the overrides
-that select it and the liquid-solid strength ratios its sessile calibration gives for its
-angles, with the angles measured at those ratios. A new wall treatment is one more entry.
+Markdown) and figures go to OUT/<case>/. Jurin runs both branches below 90 degrees: advancing
+from the reservoir's level (the case file) and receding from a slot filled 1.3 Jurin heights
+over it (OUT/jurin/<variant>.toml, the case file plus that block); jurin_bracket.md pairs them.
+A wall option is an entry of WALLS below: the overrides that select it and the liquid-solid
+strength ratios its sessile calibration gives for its angles, with the angles measured at those
+ratios. A new wall treatment is one more entry.
 """
 import argparse
 import io
@@ -138,23 +142,57 @@ def settled_value(t, x, t0, t1):
     return best
 
 
+def jurin_law(wall, angle, w, g=100.0):
+    """Jurin's rise (m) at the option's calibrated angle for the slot width w."""
+    theta = WALLS[wall]["angles"][angle][1]
+    return 2 * SIGMA * math.cos(math.radians(theta)) / (RHO * g * w)
+
+
+def receding_scene(root, name, w, top):
+    """cases/jurin_slot.toml with the slot filled to `top` (m): the column starts above its
+    rest height and drains to it, so its contact line recedes (docs/porous.md). Written to
+    ROOT/NAME.toml and returned."""
+    with open("cases/jurin_slot.toml") as f:
+        text = f.read()
+    text += (f"\n# Receding start (scripts/porous_study.py): the slot filled to {top:.4g} m.\n"
+             f"[[block]]\nname = \"slot_column\"\nmaterial = \"liquid\"\n"
+             f"min = [0.0, {RESERVOIR_TOP!r}]\nmax = [{w!r}, {top!r}]\naround_solids = true\n")
+    path = os.path.join(root, name + ".toml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+RESERVOIR_TOP = 1.2e-3  # jurin_slot.toml's block.liquid.max[1] (the 65-degree reservoir)
+RECEDING_START = 1.3    # the receding column starts 1.3 Jurin heights over the reservoir
+
+
 def jurin(args):
     root = os.path.join(args.out, "jurin")
     variants = []
-    for wall in args.walls:
-        for angle in (65, 120):
-            for w in (6e-4, 1.2e-3):
-                sets = WALLS[wall]["set"] + strength_override(wall, angle) + slot_overrides(w)
-                if angle == 120:
-                    sets.append("block.liquid.max[1]=1.8e-3")  # room for the depression
-                name = f"{wall}_{angle}_w{round(w / L0)}"
-                variants.append((name, "cases/jurin_slot.toml", os.path.join(root, name), sets))
+    # Below 90 degrees both branches (advancing from the reservoir's level, receding from
+    # above); above 90 the depression from the reservoir's level only. Advancing runs first.
+    for branch in ("adv", "rec"):
+        for wall in args.walls:
+            for angle in (a for a in args.angles if branch == "adv" or a < 90):
+                for w in (6e-4, 1.2e-3):
+                    sets = (WALLS[wall]["set"] + strength_override(wall, angle) +
+                            slot_overrides(w) + args.set)
+                    name = f"{wall}_{angle}_w{round(w / L0)}" + ("_rec" if branch == "rec" else "")
+                    scene = "cases/jurin_slot.toml"
+                    if angle == 120:
+                        sets.append("block.liquid.max[1]=1.8e-3")  # room for the depression
+                    if branch == "rec":
+                        top = RESERVOIR_TOP + RECEDING_START * jurin_law(wall, angle, w)
+                        scene = receding_scene(root, name, w, top)
+                    variants.append((name, scene, os.path.join(root, name), sets))
     if not args.analyse_only:
         run_all(variants, args.capsph, args.jobs)
     rows = []
     curves = []
     for name, _, out, _ in variants:
-        wall, angle, wtag = name.rsplit("_", 2)
+        branch = "rec" if name.endswith("_rec") else "adv"
+        wall, angle, wtag = name.removesuffix("_rec").rsplit("_", 2)
         angle, w = int(angle), int(wtag[1:]) * L0
         if not os.path.exists(os.path.join(out, "run.toml")):
             continue
@@ -166,23 +204,51 @@ def jurin(args):
         h_inf, tau, rms = settled_value(t, rise, 0.25 * end, end)
         g = 100.0
         theta_cal = WALLS[wall]["angles"][angle][1]
-        h_cal = 2 * SIGMA * math.cos(math.radians(theta_cal)) / (RHO * g * w)
+        h_cal = jurin_law(wall, angle, w, g)
         # The angle the column's weight implies: cos = rho g w h / (2 sigma).
-        theta_eff = math.degrees(math.acos(max(-1, min(1, RHO * g * w * h_inf / (2 * SIGMA)))))
+        theta_eff = math.degrees(math.acos(max(-1, min(1, RHO * g * w * h_end / (2 * SIGMA)))))
         theta = 0.5 * (mean_over(t, s["theta_left"], end - 2e-3, end) +
                        mean_over(t, s["theta_right"], end - 2e-3, end))
+        # Jurin with the meniscus' own angle (the slot's probes) instead of the sessile drop's.
+        h_slot = 2 * SIGMA * math.cos(math.radians(theta)) / (RHO * g * w)
         # The liquid's mass-width in the slot (w_eff / w > 1: denser rows along the walls).
         w_eff = mean_over(t, s["liquid_area_slot_band"], end - 2e-3, end) / 2e-4
         rec = run_record(out)
-        rows.append(dict(wall=wall, angle=angle, w_L0=round(w / L0), h_jurin_mm=1e3 * h_cal,
-                         h_end_mm=1e3 * h_end, h_settled_mm=1e3 * h_inf, tau_ms=1e3 * tau,
-                         error_pct=100 * (h_inf / h_cal - 1), theta_cal=theta_cal,
-                         theta_from_weight=theta_eff, theta_slot=theta, w_eff_over_w=w_eff / w,
+        rows.append(dict(wall=wall, angle=angle, w_L0=round(w / L0), branch=branch,
+                         h_jurin_mm=1e3 * h_cal, h_end_mm=1e3 * h_end, error_pct=100 * (h_end / h_cal - 1),
+                         h_settled_mm=1e3 * h_inf, tau_ms=1e3 * tau,
+                         settled_error_pct=100 * (h_inf / h_cal - 1), theta_cal=theta_cal,
+                         theta_from_weight=theta_eff, theta_slot=theta,
+                         error_vs_theta_slot_pct=100 * (h_end / h_slot - 1), w_eff_over_w=w_eff / w,
                          particles=int(rec["particles"]), steps=int(rec["steps"]),
                          wall_s=rec["wall_time"]))
         curves.append((name, t, rise / h_cal))
     write_table(rows, root, "jurin")
+    write_table(brackets(rows), root, "jurin_bracket")
     plot_curves(curves, os.path.join(root, "jurin_rise.png"), "t (ms)", "rise / Jurin (calibrated theta)")
+
+
+def brackets(rows):
+    """Per wall option and width, the advancing and receding rest heights (the last 2 ms), which
+    bracket the equilibrium, and the angles their weights imply: the slot's hysteresis."""
+    out = []
+    for adv in (r for r in rows if r["branch"] == "adv"):
+        rec = [r for r in rows if r["branch"] == "rec" and r["wall"] == adv["wall"] and
+               r["angle"] == adv["angle"] and r["w_L0"] == adv["w_L0"]]
+        if not rec:
+            continue
+        rec = rec[0]
+        mid = 0.5 * (adv["h_end_mm"] + rec["h_end_mm"])
+        w = adv["w_L0"] * L0
+        theta_mid = math.degrees(math.acos(RHO * 100.0 * w * 1e-3 * mid / (2 * SIGMA)))
+        out.append(dict(wall=adv["wall"], angle=adv["angle"], w_L0=adv["w_L0"],
+                        h_jurin_mm=adv["h_jurin_mm"], h_adv_mm=adv["h_end_mm"], h_rec_mm=rec["h_end_mm"],
+                        midpoint_error_pct=100 * (mid / adv["h_jurin_mm"] - 1),
+                        theta_adv=adv["theta_from_weight"], theta_rec=rec["theta_from_weight"],
+                        hysteresis_deg=adv["theta_from_weight"] - rec["theta_from_weight"],
+                        theta_midpoint=theta_mid, theta_cal=adv["theta_cal"],
+                        theta_slot_adv=adv["theta_slot"], theta_slot_rec=rec["theta_slot"]))
+    return out
 
 
 # ---- Lucas-Washburn -----------------------------------------------------------------------
@@ -326,9 +392,13 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--capsph", default="build/capsph")
     ap.add_argument("--analyse-only", action="store_true")
+    ap.add_argument("--set", action="append", default=[],
+                    help="jurin: one more scene override for every run (e.g. time.end=0.06)")
+    ap.add_argument("--angles", default="65,120", help="jurin: the angles to run (65, 120)")
     args = ap.parse_args()
     default = {"jurin": "ext", "washburn": "ext,ext_ns,dyn", "pack": "ext"}[args.case]
     args.walls = (args.walls or default).split(",")
+    args.angles = [int(a) for a in args.angles.split(",")]
     for wall in args.walls:
         if wall not in WALLS:
             raise SystemExit(f"unknown wall option '{wall}'; WALLS has {', '.join(WALLS)}")
