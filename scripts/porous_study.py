@@ -2,7 +2,7 @@
 """Runs and analyses the capillary cases of docs/porous.md: Jurin rise, Lucas-Washburn imbibition
 and the grain pack, for each wall option.
 
-    /usr/bin/python3 scripts/porous_study.py jurin    [--walls ext,dyn] [--out output/porous]
+    /usr/bin/python3 scripts/porous_study.py jurin    [--walls ext_tube,ext,dyn] [--out DIR]
         [--angles 65,120] [--set time.end=0.06]
     /usr/bin/python3 scripts/porous_study.py washburn [--walls ext,ext_ns,dyn]
     /usr/bin/python3 scripts/porous_study.py pack     [--walls ext]
@@ -40,6 +40,11 @@ L0 = 5e-5
 WALLS = {
     "ext": {"label": "extrapolated, free slip, guard, smooth eta* (the tube's)", "set": [],
             "angles": {45: (0.7643, 44.2), 65: (0.6717, 66.2), 120: (0.2337, 119.8)}},
+    # The same wall at the strength the capillary tube's meniscus needs for 65 degrees
+    # (cases/tube_quick.toml, docs/tube.md): the slot's meniscus wets as the tube's does, the
+    # sessile drop's 0.6717 wets both at 70.6 degrees (docs/porous.md). The Jurin case's own.
+    "ext_tube": {"label": "extrapolated, the tube's 65-degree strength (jurin_slot.toml)",
+                 "set": [], "angles": {65: (0.7137, 65.0), 120: (0.2337, 119.8)}},
     "ext_ns": {"label": "extrapolated, Morris no-slip, guard",
                "set": ["boundary.viscous=no_slip", "interfacial_viscosity.enabled=false"],
                "angles": {45: (0.7643, 44.2), 65: (0.6717, 66.2), 120: (0.2337, 119.8)}},
@@ -174,7 +179,8 @@ def jurin(args):
     # above); above 90 the depression from the reservoir's level only. Advancing runs first.
     for branch in ("adv", "rec"):
         for wall in args.walls:
-            for angle in (a for a in args.angles if branch == "adv" or a < 90):
+            for angle in (a for a in args.angles if a in WALLS[wall]["angles"] and
+                          (branch == "adv" or a < 90)):
                 for w in (6e-4, 1.2e-3):
                     sets = (WALLS[wall]["set"] + strength_override(wall, angle) +
                             slot_overrides(w) + args.set)
@@ -182,7 +188,7 @@ def jurin(args):
                     scene = "cases/jurin_slot.toml"
                     if angle == 120:
                         sets.append("block.liquid.max[1]=1.8e-3")  # room for the depression
-                    if branch == "rec":
+                    if branch == "rec" and not args.analyse_only:
                         top = RESERVOIR_TOP + RECEDING_START * jurin_law(wall, angle, w)
                         scene = receding_scene(root, name, w, top)
                     variants.append((name, scene, os.path.join(root, name), sets))
@@ -215,7 +221,8 @@ def jurin(args):
         w_eff = mean_over(t, s["liquid_area_slot_band"], end - 2e-3, end) / 2e-4
         rec = run_record(out)
         rows.append(dict(wall=wall, angle=angle, w_L0=round(w / L0), branch=branch,
-                         h_jurin_mm=1e3 * h_cal, h_end_mm=1e3 * h_end, error_pct=100 * (h_end / h_cal - 1),
+                         h_jurin_mm=1e3 * h_cal, h_end_mm=1e3 * h_end,
+                         error_pct=100 * (h_end / h_cal - 1),
                          h_settled_mm=1e3 * h_inf, tau_ms=1e3 * tau,
                          settled_error_pct=100 * (h_inf / h_cal - 1), theta_cal=theta_cal,
                          theta_from_weight=theta_eff, theta_slot=theta,
@@ -225,7 +232,8 @@ def jurin(args):
         curves.append((name, t, rise / h_cal))
     write_table(rows, root, "jurin")
     write_table(brackets(rows), root, "jurin_bracket")
-    plot_curves(curves, os.path.join(root, "jurin_rise.png"), "t (ms)", "rise / Jurin (calibrated theta)")
+    plot_curves(curves, os.path.join(root, "jurin_rise.png"), "t (ms)",
+                "rise / Jurin (calibrated theta)")
 
 
 def brackets(rows):
@@ -242,7 +250,8 @@ def brackets(rows):
         w = adv["w_L0"] * L0
         theta_mid = math.degrees(math.acos(RHO * 100.0 * w * 1e-3 * mid / (2 * SIGMA)))
         out.append(dict(wall=adv["wall"], angle=adv["angle"], w_L0=adv["w_L0"],
-                        h_jurin_mm=adv["h_jurin_mm"], h_adv_mm=adv["h_end_mm"], h_rec_mm=rec["h_end_mm"],
+                        h_jurin_mm=adv["h_jurin_mm"], h_adv_mm=adv["h_end_mm"],
+                        h_rec_mm=rec["h_end_mm"],
                         midpoint_error_pct=100 * (mid / adv["h_jurin_mm"] - 1),
                         theta_adv=adv["theta_from_weight"], theta_rec=rec["theta_from_weight"],
                         hysteresis_deg=adv["theta_from_weight"] - rec["theta_from_weight"],
@@ -396,7 +405,7 @@ def main():
                     help="jurin: one more scene override for every run (e.g. time.end=0.06)")
     ap.add_argument("--angles", default="65,120", help="jurin: the angles to run (65, 120)")
     args = ap.parse_args()
-    default = {"jurin": "ext", "washburn": "ext,ext_ns,dyn", "pack": "ext"}[args.case]
+    default = {"jurin": "ext_tube", "washburn": "ext,ext_ns,dyn", "pack": "ext"}[args.case]
     args.walls = (args.walls or default).split(",")
     args.angles = [int(a) for a in args.angles.split(",")]
     for wall in args.walls:
