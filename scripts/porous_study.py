@@ -377,8 +377,12 @@ def plot_curves(curves, path, xlabel, ylabel, diagonal=False):
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    # A Jurin variant's two branches share a colour; the receding one is dashed.
+    bases = sorted({name.removesuffix("_rec") for name, _, _ in curves})
+    colours = plt.get_cmap("tab10" if len(bases) <= 10 else "tab20")
     for name, t, y in curves:
-        ax.plot(1e3 * t, y, label=name)
+        ax.plot(1e3 * t, y, label=name, color=colours(bases.index(name.removesuffix("_rec"))),
+                ls="--" if name.endswith("_rec") else "-")
     if diagonal:
         tmax = max(t[-1] for _, t, _ in curves)
         ax.plot([0, 1e3 * tmax], [0, tmax], "k--", lw=1, label="Lucas-Washburn")
