@@ -10,10 +10,13 @@
 #include "smoothing/smoothing_kernel.hpp"
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace capsph {
+
+class PhysicsTerm;  // terms/physics_term.hpp
 
 using Vec2 = std::array<Real, 2>;
 
@@ -232,6 +235,8 @@ struct Scene {
   std::vector<ContactAngleProbe> contact_angle_probes;
   std::vector<LiquidRegionProbe> liquid_region_probes;
   std::vector<VelocityProfileProbe> velocity_profile_probes;
+  // The self-owned terms the scene's tables ask for, in registry order (terms/term_registry.hpp).
+  std::vector<std::shared_ptr<const PhysicsTerm>> terms;
 
   Real smoothing_length() const { return h_over_spacing * spacing; }
 };

@@ -2,6 +2,7 @@
 
 #include "scene/scene_boundary.hpp"
 #include "scene/scene_toml.hpp"
+#include "terms/physics_term.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -229,6 +230,7 @@ std::string describe_scene(const Scene& s) {
       << quoted(s.interfacial.form == InterfacialForm::smooth ? "smooth" : "per_pair") << "\n"
       << "eta = " << number(s.interfacial.eta) << "  # Pa s\n"
       << "cutoff = " << number(s.interfacial.cutoff) << "  # m\n";
+  for (const auto& term : s.terms) o << "\n[" << term->table() << "]\n" << term->describe();
 
   for (const LiquidRegionProbe& p : s.liquid_region_probes) {
     o << "\n[[liquid_region]]\n"

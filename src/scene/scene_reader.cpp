@@ -13,6 +13,7 @@
 #include "scene/scene_shapes.hpp"
 #include "scene/scene_toml.hpp"
 #include "scene/utf8_check.hpp"
+#include "terms/term_registry.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -215,10 +216,13 @@ Scene parse_scene(const std::string& text, const std::string& file,
   scene.text = text;
   scene.overrides = overrides;
 
-  const Table top(ctx, &root, "", "the top level",
-                  {"scene", "domain", "discretisation", "time", "physics", "output", "material",
-                   "block", "wall", "motion", "boundary", "pair_force", "repulsive_wall",
-                   "interfacial_viscosity", "contact_angle", "liquid_region", "velocity_profile"});
+  // The built-in tables, then the self-owned terms' (terms/term_registry.hpp).
+  std::vector<std::string> tables{
+      "scene", "domain", "discretisation", "time", "physics", "output", "material", "block",
+      "wall", "motion", "boundary", "pair_force", "repulsive_wall", "interfacial_viscosity",
+      "contact_angle", "liquid_region", "velocity_profile"};
+  for (std::string& name : term_table_names()) tables.push_back(std::move(name));
+  const Table top(ctx, &root, "", "the top level", tables);
   const Table info = top.table("scene", "[scene]", {"name"});
   std::string stem = std::filesystem::path(file).stem().string();
   scene.name = info.string("name", stem.empty() ? std::string("scene") : stem);
@@ -232,6 +236,7 @@ Scene parse_scene(const std::string& text, const std::string& file,
   detail::read_objects(top, scene);
   detail::read_capillary(top, scene);
   detail::read_boundary(top, scene);
+  read_terms(top, scene);
   detail::read_contact_angle_probes(top, scene);
   detail::read_liquid_region_probes(top, scene);
   detail::read_velocity_profile_probes(top, scene);

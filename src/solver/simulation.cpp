@@ -6,6 +6,7 @@
 #include "forces/pair_force_shapes.hpp"
 #include "integration/leapfrog.hpp"
 #include "solver/force_stages.hpp"
+#include "terms/physics_term.hpp"
 #include "walls/smooth_interfacial_viscosity.hpp"
 
 #include <cmath>
@@ -119,6 +120,8 @@ ForceParameters force_parameters(const Scene& scene) {
   p.solids_in_sums = scene.boundary.model != WallModel::repulsive;
   p.extrapolated_walls = scene.boundary.model == WallModel::extrapolated;
   p.solid_viscous_coupling = scene.boundary.viscous == WallViscous::no_slip ? 1 : 0;
+  for (const auto& term : scene.terms)
+    p.terms_cutoff = std::fmax(p.terms_cutoff, term->cutoff(scene));
   return p;
 }
 
@@ -129,6 +132,7 @@ Real ForceParameters::max_cutoff() const {
   if (pair_shape != PairForceShape::none) c = std::fmax(c, pair_range);
   if (repulsive_wall) c = std::fmax(c, 2 * wall_h);
   if (interfacial) c = std::fmax(c, interfacial_cutoff);
+  if (terms_cutoff > 0) c = std::fmax(c, terms_cutoff);
   return c;
 }
 
@@ -218,6 +222,14 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   limit_inputs_.min_density = min_density;
   if (scene.interfacial.enabled)
     limit_inputs_.interfacial_drag_rate = interfacial_drag_rate(scene, min_density);
+  for (const auto& term : scene.terms) {
+    const TermTimeStepLimit limit = term->time_step_limit(scene);
+    if (limit.seconds > 0 &&
+        (limit_inputs_.term_limit == 0 || limit.seconds < limit_inputs_.term_limit)) {
+      limit_inputs_.term_limit = limit.seconds;
+      limit_inputs_.term_limit_name = limit.name;
+    }
+  }
 
   // Cells half the SPH support high and a quarter wide: the SPH loops then scan about 4.5
   // support^2 of candidates per particle instead of 9 (cell_grid.hpp, docs/performance.md); the
@@ -230,6 +242,7 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
                          scene.periodic_y, support / columns_per_support,
                          support / cells_per_support);
   stages_ = make_force_stages<ExecSpace>(params_);
+  for (const auto& term : scene.terms) term->append_stages(stages_, scene);
   for (std::size_t i = 0; i < initial.size(); ++i)
     n_fluid_ += initial.kind(i) == static_cast<int>(ParticleKind::fluid);
 }

@@ -46,6 +46,7 @@ struct ForceParameters {
   bool interfacial = false, interfacial_smooth = false;
   Real interfacial_eta = 0, interfacial_cutoff = 0;
   Real interfacial_contact_count = 0, interfacial_contact_weight = 0;  // N_c, S_c (smooth form)
+  Real terms_cutoff = 0;  // the largest of the self-owned terms' (terms/physics_term.hpp)
 
   // Largest interaction distance of any enabled term (the neighbour grid's cell size).
   Real max_cutoff() const;

@@ -17,6 +17,8 @@ struct TimeStepLimits {
   Real force = 1e300;      // 0.25 sqrt(h / |a|max)
   Real capillary = 1e300;  // 0.25 sqrt(rho h^3 / (2 pi sigma))
   Real interfacial = 1e300;  // 0.5 / k, k the largest interfacial drag rate
+  Real term = 1e300;         // the smallest of the self-owned terms' (terms/physics_term.hpp)
+  std::string term_name;     // and its name
 
   Real smallest() const;
   // Name of the limit that sets smallest().
@@ -31,6 +33,8 @@ struct TimeStepInputs {
   Real min_density = 0;           // for the capillary limit
   Real surface_tension = 0;       // sigma (N/m); 0: no capillary limit
   Real interfacial_drag_rate = 0;  // k (1/s); 0: no interfacial limit
+  Real term_limit = 0;             // s; 0: no self-owned term limits the step
+  std::string term_limit_name;
 };
 
 TimeStepLimits time_step_limits(const TimeStepInputs& in);
