@@ -56,6 +56,28 @@ CsfField<MemorySpace> allocate_csf_field(const std::size_t n) {
           View("capsph::csf_band_weight", n), View("capsph::csf_curvature", n)};
 }
 
+// How a CSF pair term adds up (neighbours/pair_traversal.hpp): its `width` sums go to `width`
+// views of the cache, i's in gathered() and swept(), j's share in given() under the sweep's mask.
+template <class MemorySpace, class S, int width>
+struct CsfPairSums {
+  Kokkos::View<Real*, MemorySpace> out[width];
+
+  template <class Own>
+  KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[width]) const {
+    swept(i, sum);
+  }
+  KOKKOS_FORCEINLINE_FUNCTION void given(const PairIndex j, const S (&share)[width],
+                                         const bool inside) const {
+    Real* at[width];
+    for (int c = 0; c < width; ++c) at[c] = &out[c](j);  // unconditionally: masked stores
+    if (inside)
+      for (int c = 0; c < width; ++c) *at[c] += Real(share[c]);
+  }
+  KOKKOS_INLINE_FUNCTION void swept(const int i, const Real (&sum)[width]) const {
+    for (int c = 0; c < width; ++c) out[c](i) += sum[c];
+  }
+};
+
 // Before the first pass: V_i, and the sums zeroed.
 template <class MemorySpace>
 struct CsfStart {
@@ -71,7 +93,7 @@ struct CsfStart {
 
 // First pass: n_i = sum_j V_j grad_i W_ij; j takes V_i grad_j W_ji = -V_i grad_i W_ij.
 template <class Kernel, class MemorySpace, class PairArithmetic = Real>
-struct ColourGradientPairs {
+struct ColourGradientPairs : CsfPairSums<MemorySpace, PairArithmetic, 2> {
   using S = PairArithmetic;
   static constexpr int width = 2;
   static constexpr bool zero_beyond_cutoff = true;  // grad W is
@@ -80,6 +102,11 @@ struct ColourGradientPairs {
   Kernel kernel;
   RealView x, y;
   CsfField<MemorySpace> f;
+
+  ColourGradientPairs(const Kernel& k, const RealView& x_, const RealView& y_,
+                      const CsfField<MemorySpace>& f_)
+      : CsfPairSums<MemorySpace, PairArithmetic, 2>{{f_.nx, f_.ny}},
+        kernel(k), x(x_), y(y_), f(f_) {}
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
 
@@ -97,22 +124,6 @@ struct ColourGradientPairs {
     to_i[1] = vj * gy;
     to_j[0] = -o.v_i * gx;
     to_j[1] = -o.v_i * gy;
-  }
-  KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[2]) const {
-    f.nx(i) += sum[0];
-    f.ny(i) += sum[1];
-  }
-  KOKKOS_FORCEINLINE_FUNCTION void given(const PairIndex j, const S (&share)[2],
-                                         const bool inside) const {
-    Real &nx_j = f.nx(j), &ny_j = f.ny(j);  // the addresses unconditionally: masked stores
-    if (inside) {
-      nx_j += Real(share[0]);
-      ny_j += Real(share[1]);
-    }
-  }
-  KOKKOS_INLINE_FUNCTION void swept(const int i, const Real (&sum)[2]) const {
-    f.nx(i) += sum[0];
-    f.ny(i) += sum[1];
   }
 };
 
@@ -132,7 +143,7 @@ struct CsfSmoothingStart {
 // Second pass: the Shepard smoothing of the gradient, V_j W_ij (n_j, 1) to i, V_i W_ij (n_i, 1)
 // to j.
 template <class Kernel, class MemorySpace, class PairArithmetic = Real>
-struct GradientSmoothingPairs {
+struct GradientSmoothingPairs : CsfPairSums<MemorySpace, PairArithmetic, 3> {
   using S = PairArithmetic;
   static constexpr int width = 3;
   static constexpr bool zero_beyond_cutoff = true;  // W is
@@ -141,6 +152,11 @@ struct GradientSmoothingPairs {
   Kernel kernel;
   RealView x, y;
   CsfField<MemorySpace> f;
+
+  GradientSmoothingPairs(const Kernel& k, const RealView& x_, const RealView& y_,
+                         const CsfField<MemorySpace>& f_)
+      : CsfPairSums<MemorySpace, PairArithmetic, 3>{{f_.sx, f_.sy, f_.sw}},
+        kernel(k), x(x_), y(y_), f(f_) {}
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
 
@@ -163,24 +179,6 @@ struct GradientSmoothingPairs {
     to_j[1] = o.vny * w;
     to_j[2] = o.v * w;
   }
-  KOKKOS_INLINE_FUNCTION void add(const int i, const Real (&sum)[3]) const {
-    f.sx(i) += sum[0];
-    f.sy(i) += sum[1];
-    f.sw(i) += sum[2];
-  }
-  KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[3]) const {
-    add(i, sum);
-  }
-  KOKKOS_FORCEINLINE_FUNCTION void given(const PairIndex j, const S (&share)[3],
-                                         const bool inside) const {
-    Real &sx_j = f.sx(j), &sy_j = f.sy(j), &sw_j = f.sw(j);  // masked stores
-    if (inside) {
-      sx_j += Real(share[0]);
-      sy_j += Real(share[1]);
-      sw_j += Real(share[2]);
-    }
-  }
-  KOKKOS_INLINE_FUNCTION void swept(const int i, const Real (&sum)[3]) const { add(i, sum); }
 };
 
 // Between the passes: the unit normal where |nbar_i| h >= threshold (the interior's is noise),
@@ -205,7 +203,7 @@ struct CsfUnitNormal {
 // Third pass, over the pairs where both have a normal: D_i and T_i (header). The divergence
 // share is symmetric: (nhat_i - nhat_j) . grad_j W_ji = (nhat_j - nhat_i) . grad_i W_ij.
 template <class Kernel, class MemorySpace, class PairArithmetic = Real>
-struct CurvaturePairs {
+struct CurvaturePairs : CsfPairSums<MemorySpace, PairArithmetic, 2> {
   using S = PairArithmetic;
   static constexpr int width = 2;
   static constexpr bool zero_beyond_cutoff = true;  // W and grad W are
@@ -214,6 +212,11 @@ struct CurvaturePairs {
   Kernel kernel;
   RealView x, y;
   CsfField<MemorySpace> f;
+
+  CurvaturePairs(const Kernel& k, const RealView& x_, const RealView& y_,
+                 const CsfField<MemorySpace>& f_)
+      : CsfPairSums<MemorySpace, PairArithmetic, 2>{{f_.divergence, f_.band_weight}},
+        kernel(k), x(x_), y(y_), f(f_) {}
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
 
@@ -237,22 +240,6 @@ struct CurvaturePairs {
     to_j[0] = o.v_i * div;
     to_j[1] = o.v_i * w;
   }
-  KOKKOS_INLINE_FUNCTION void add(const int i, const Real (&sum)[2]) const {
-    f.divergence(i) += sum[0];
-    f.band_weight(i) += sum[1];
-  }
-  KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[2]) const {
-    add(i, sum);
-  }
-  KOKKOS_FORCEINLINE_FUNCTION void given(const PairIndex j, const S (&share)[2],
-                                         const bool inside) const {
-    Real &d_j = f.divergence(j), &t_j = f.band_weight(j);  // masked stores
-    if (inside) {
-      d_j += Real(share[0]);
-      t_j += Real(share[1]);
-    }
-  }
-  KOKKOS_INLINE_FUNCTION void swept(const int i, const Real (&sum)[2]) const { add(i, sum); }
 };
 
 // After the passes: kappa_i = -D_i / T_i, the curvature of the colour's level line through i,
