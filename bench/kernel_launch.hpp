@@ -8,12 +8,12 @@
 #include "eos/material_params.hpp"
 #include "integration/leapfrog.hpp"
 #include "motion/prescribed_motion.hpp"
-#include "solver/force_stage.hpp"
+#include "forces/force_stage.hpp"
 #include "solver/simulation.hpp"
 
 namespace capsph::bench {
 
-// The context a force stage runs in (solver/force_stage.hpp) over the lattice, its materials,
+// The context a force stage runs in (kernels/forces/force_stage.hpp) over the lattice, its materials,
 // partner data and pair strengths.
 inline StageContext<Exec> stage_context(Lattice& lat, const MaterialTable<Space>& materials,
                                         const PartnerData<Space>& partners,

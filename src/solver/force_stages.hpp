@@ -4,7 +4,7 @@
 // scene's run-time choices (smoothing kernel, viscosity, wall model, pair-force shape, pair
 // arithmetic) pick compiled stages; force_stages_double.cpp and force_stages_float.cpp
 // instantiate the two arithmetics, so they compile in parallel.
-#include "solver/force_stage.hpp"
+#include "forces/force_stage.hpp"
 #include "solver/simulation.hpp"
 
 #include <memory>

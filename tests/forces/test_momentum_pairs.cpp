@@ -213,7 +213,7 @@ void expect_close(const Accelerations& got, const Accelerations& want, const dou
   EXPECT_EQ(failures, 0) << "worst difference " << worst / scale << " of max|a| " << scale;
 }
 
-// The traversal of the fluid pairs a backend runs (solver/force_stage.hpp).
+// The traversal of the fluid pairs a backend runs (kernels/forces/force_stage.hpp).
 template <class ExecSpace>
 constexpr Traversal fluid_traversal =
     capsph::testing::runs_on_host<ExecSpace> ? Traversal::sweep : Traversal::gather;

@@ -16,7 +16,7 @@
 namespace capsph::testing {
 
 // Whether an execution space runs on the host. The host backends run the symmetric row sweeps,
-// a GPU the gathers (solver/force_stage.hpp: sweeps_symmetric_pairs).
+// a GPU the gathers (kernels/forces/force_stage.hpp: sweeps_symmetric_pairs).
 template <class ExecSpace>
 constexpr bool runs_on_host =
     std::is_same_v<typename ExecSpace::memory_space, Kokkos::HostSpace>;

@@ -4,7 +4,7 @@
 // the Monaghan-Kajtar wall force and the interfacial viscous force in either form, gathered by
 // fluid particles over the solids.
 #include "forces/cohesion_pairs.hpp"
-#include "solver/force_stage.hpp"
+#include "forces/force_stage.hpp"
 #include "walls/interfacial_drag_pairs.hpp"
 #include "walls/repulsive_wall_pairs.hpp"
 #include "walls/smooth_interfacial_viscosity.hpp"

@@ -6,7 +6,7 @@
 // extrapolated model's get their density from the wall-pressure stage instead, and the repulsive
 // model's none.
 #include "density/density_pairs.hpp"
-#include "solver/force_stage.hpp"
+#include "forces/force_stage.hpp"
 
 namespace capsph {
 

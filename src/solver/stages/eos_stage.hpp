@@ -2,7 +2,7 @@
 // The Tait equation of state (kernels/eos/tait.hpp) for every particle: the fluid's pressure, and
 // the dynamic model's solids' (the extrapolated model overwrites its solids' next).
 #include "eos/tait.hpp"
-#include "solver/force_stage.hpp"
+#include "forces/force_stage.hpp"
 
 namespace capsph {
 

@@ -4,7 +4,7 @@
 // each fluid particle's solid partners with the wall's policy (artificial viscosity as the fluid
 // has it; the Morris wall extrapolation for no-slip walls, no laminar term for free-slip ones).
 #include "forces/momentum_pairs.hpp"
-#include "solver/force_stage.hpp"
+#include "forces/force_stage.hpp"
 
 namespace capsph {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The extrapolated wall model's solid pressure and density (kernels/walls/
 // extrapolated_wall_pressure.hpp), gathered by every solid particle over its fluid neighbours.
-#include "solver/force_stage.hpp"
+#include "forces/force_stage.hpp"
 #include "walls/extrapolated_wall_pressure.hpp"
 
 namespace capsph {
