@@ -46,7 +46,8 @@ ForceParameters fluid_parameters(const bool artificial, const bool laminar) {
 }
 
 template <class Viscosity, class S = Real, bool symmetric = false>
-void run_fluid_forces(benchmark::State& st, const ForceParameters& prm, const Viscosity& viscosity) {
+void run_fluid_forces(benchmark::State& st, const ForceParameters& prm,
+                      const Viscosity& viscosity) {
   Lattice lat = make_lattice(static_cast<int>(st.range(0)));
   const auto materials = make_materials();
   const auto partners = make_partner_data<Exec>(materials, lat.state);
@@ -91,9 +92,9 @@ void fluid_forces_artificial_symmetric(benchmark::State& st) {
                                                     dam_break_viscosity);
 }
 void fluid_forces_artificial_laminar(benchmark::State& st) {
-  run_fluid_forces(st, fluid_parameters(true, true),
-                   ArtificialAnd<LaminarViscosity>{dam_break_viscosity,
-                                                   {Real(1.3) * lattice_spacing}});
+  run_fluid_forces(
+      st, fluid_parameters(true, true),
+      ArtificialAnd<LaminarViscosity>{dam_break_viscosity, {Real(1.3) * lattice_spacing}});
 }
 
 struct CapillaryTerms {

@@ -9,10 +9,10 @@
 // the LAMMPS comparison (LAMMPS's sph/taitwater/morris): Morris laminar viscosity with water's
 // mu = 1e-3 Pa s and no-slip walls instead of the artificial viscosity, in double.
 // tube_step: one step of cases/tube_quick.toml (L0 = 50 um, the spline pair force over 6 L0,
-// the tube's walls, the smooth interfacial force and Morris viscosity) with its column widened and heightened to
-// about N particles at the case's own spacing, so the work per particle stays the case's.
-// tube_case_step/quick and /paper: the tube case files as they are (cases/tube_quick.toml, 2016
-// particles at L0 = 50 um; cases/tube_paper.toml, 5760 at 25 um), one step as a run takes it,
+// the tube's walls, the smooth interfacial force and Morris viscosity) with its column widened and
+// heightened to about N particles at the case's own spacing, so the work per particle stays the
+// case's. tube_case_step/quick and /paper: the tube case files as they are (cases/tube_quick.toml,
+// 2016 particles at L0 = 50 um; cases/tube_paper.toml, 5760 at 25 um), one step as a run takes it,
 // the neighbour list kept while no particle has moved half the skin; /quick_rebuilt and
 // /paper_rebuilt: the same with no skin, the list rebuilt every step, so the difference is
 // the cost of a rebuild (binning, reorder, partner data, contact lists) per step.
@@ -95,11 +95,10 @@ void dam_break_sizes(benchmark::internal::Benchmark* b) {
 }
 
 void dam_break_step_morris(benchmark::State& st) {
-  scene_step(st, dam_break_scene(static_cast<int>(st.range(0)), "double",
-                                 {"physics.artificial_viscosity.alpha=0",
-                                  "physics.laminar_viscosity=true",
-                                  "material.water.viscosity=1e-3",
-                                  "material.wall.viscosity=1e-3"}));
+  scene_step(
+      st, dam_break_scene(static_cast<int>(st.range(0)), "double",
+                          {"physics.artificial_viscosity.alpha=0", "physics.laminar_viscosity=true",
+                           "material.water.viscosity=1e-3", "material.wall.viscosity=1e-3"}));
 }
 
 // The quick tube with a column of about N particles: 24 x 36 columns and rows scaled by
@@ -111,17 +110,15 @@ Scene tube_scene(const int count) {
   auto pair = [](const double a, const double b) {
     return "[" + number(a) + ", " + number(b) + "]";
   };
-  return read_scene(std::string(CAPSPH_CASES_DIR) + "/tube_quick.toml",
-                    {"block.column.max=" + pair(width, height),
-                     "block.substrate.max=" + pair(width, 0),
-                     "wall.tube.max=" + pair(width, height + 1.2e-3),
-                     "domain.max=" + pair(width + 0.35e-3, height + 1.4e-3),
-                     "contact_angle.right.wall_point=" + pair(width, 0)});
+  return read_scene(
+      std::string(CAPSPH_CASES_DIR) + "/tube_quick.toml",
+      {"block.column.max=" + pair(width, height), "block.substrate.max=" + pair(width, 0),
+       "wall.tube.max=" + pair(width, height + 1.2e-3),
+       "domain.max=" + pair(width + 0.35e-3, height + 1.4e-3),
+       "contact_angle.right.wall_point=" + pair(width, 0)});
 }
 
-void tube_step(benchmark::State& st) {
-  scene_step(st, tube_scene(static_cast<int>(st.range(0))));
-}
+void tube_step(benchmark::State& st) { scene_step(st, tube_scene(static_cast<int>(st.range(0)))); }
 
 void tube_case_step(benchmark::State& st, const std::string& file, const bool rebuilt) {
   std::vector<std::string> overrides;
@@ -134,13 +131,17 @@ void tube_case_step(benchmark::State& st, const std::string& file, const bool re
 }  // namespace
 
 BENCHMARK_CAPTURE(tube_case_step, quick, std::string("tube_quick.toml"), false)
-    ->UseManualTime()->Unit(benchmark::kMillisecond);
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(tube_case_step, quick_rebuilt, std::string("tube_quick.toml"), true)
-    ->UseManualTime()->Unit(benchmark::kMillisecond);
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(tube_case_step, paper, std::string("tube_paper.toml"), false)
-    ->UseManualTime()->Unit(benchmark::kMillisecond);
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(tube_case_step, paper_rebuilt, std::string("tube_paper.toml"), true)
-    ->UseManualTime()->Unit(benchmark::kMillisecond);
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(dam_break_step)->Apply(dam_break_sizes);
 BENCHMARK(dam_break_step_morris)->Apply(dam_break_sizes);
 BENCHMARK_CAPTURE(dam_break_step_in, mixed, std::string("mixed"))->Apply(dam_break_sizes);

@@ -13,13 +13,22 @@
 
 namespace capsph::bench {
 
-// The context a force stage runs in (kernels/forces/force_stage.hpp) over the lattice, its materials,
-// partner data and pair strengths.
+// The context a force stage runs in (kernels/forces/force_stage.hpp) over the lattice, its
+// materials, partner data and pair strengths.
 inline StageContext<Exec> stage_context(Lattice& lat, const MaterialTable<Space>& materials,
                                         const PartnerData<Space>& partners,
                                         const Kokkos::View<const Real*, Space>& strength) {
-  return {lat.state, lat.cells.view(Segment::fluid), lat.cells.view(Segment::solid), lat.n_fluid,
-          materials, partners, strength, {}, 0, lat.contacts.fluid(), lat.contacts.solid()};
+  return {lat.state,
+          lat.cells.view(Segment::fluid),
+          lat.cells.view(Segment::solid),
+          lat.n_fluid,
+          materials,
+          partners,
+          strength,
+          {},
+          0,
+          lat.contacts.fluid(),
+          lat.contacts.solid()};
 }
 
 // The leapfrog over the state's current views, undamped, for a step [t, t + dt].
@@ -29,8 +38,7 @@ inline Leapfrog<Space> leapfrog(ParticleState<Space>& s, const MotionTable<Space
 }
 
 inline void kick_pass(const Leapfrog<Space>& lf, const std::size_t n) {
-  Kokkos::parallel_for("capsph::kick", Kokkos::RangePolicy<Exec, Leapfrog<Space>::Kick>(0, n),
-                       lf);
+  Kokkos::parallel_for("capsph::kick", Kokkos::RangePolicy<Exec, Leapfrog<Space>::Kick>(0, n), lf);
 }
 
 inline void drift_pass(const Leapfrog<Space>& lf, const std::size_t n) {

@@ -76,19 +76,18 @@ Lattice make_lattice(const int count, const LatticeOptions& options) {
     lattice.cells.build_by_kind(lattice.grid, lattice.state);
   }
   lattice.contacts.build(lattice.cells.view(Segment::fluid), lattice.state.x, lattice.state.y,
-                           lattice.n_fluid, static_cast<int>(lattice.state.size()), cutoff);
+                         lattice.n_fluid, static_cast<int>(lattice.state.size()), cutoff);
   return lattice;
 }
 
 long long count_pairs(const CellList<Exec>& cells, const ParticleState<Space>& state,
                       const Real cutoff, const PairPass pass) {
   long long pairs = 0;
-  Kokkos::parallel_reduce("capsph::bench::count_pairs",
-                          Kokkos::RangePolicy<Exec>(0, static_cast<int>(state.size())),
-                          CountPairs{cells.view(Segment::fluid), cells.view(Segment::solid),
-                                     state.x, state.y, state.kind, cutoff * cutoff,
-                                     pass == PairPass::force_pass},
-                          pairs);
+  Kokkos::parallel_reduce(
+      "capsph::bench::count_pairs", Kokkos::RangePolicy<Exec>(0, static_cast<int>(state.size())),
+      CountPairs{cells.view(Segment::fluid), cells.view(Segment::solid), state.x, state.y,
+                 state.kind, cutoff * cutoff, pass == PairPass::force_pass},
+      pairs);
   return pairs;
 }
 

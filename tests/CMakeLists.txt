@@ -172,3 +172,5 @@ add_test(NAME porous.jurin
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/porous/check_jurin.py
                  $<TARGET_FILE:capsph> ${CMAKE_CURRENT_BINARY_DIR}/porous_jurin)
 set_tests_properties(porous.jurin PROPERTIES PROCESSORS 2 TIMEOUT 300)
+# The C++ layout: every tracked C++ file as .clang-format says (scripts/check_format; about 10 s).
+add_test(NAME format.clang_format COMMAND ${CMAKE_SOURCE_DIR}/scripts/check_format)

@@ -41,8 +41,8 @@ struct CohesionPairs {
                                         S (&to_i)[2], S (&to_j)[2]) const {
     const S r = math::sqrt(d.r2);
     // F / r, with r = 0 (two particles on one spot: no direction, and rx = ry = 0) kept finite.
-    const S f_r = S(strength(o.row + static_cast<Index>(partners.material(j)))) *
-                  shape.value(r) / (r + one_if<S>(r == 0));
+    const S f_r = S(strength(o.row + static_cast<Index>(partners.material(j)))) * shape.value(r) /
+                  (r + one_if<S>(r == 0));
     const S fi = f_r * o.inv_m_i, fj = f_r * S(partners.inverse_mass(j));
     to_i[0] = fi * d.rx;
     to_i[1] = fi * d.ry;

@@ -33,14 +33,14 @@ namespace capsph {
 template <class MemorySpace>
 struct CsfField {
   using View = Kokkos::View<Real*, MemorySpace>;
-  View volume;          // V_i = m_i / rho0_i (m^2)
-  View nx, ny;          // colour gradient n_i (1/m)
-  View sx, sy, sw;      // the smoothing sums: sum_j V_j W_ij n_j (1/m) and sum_j V_j W_ij
-  View ux, uy;          // unit normal, (0, 0) where none
-  View has_normal;      // 1 or 0
-  View divergence;      // D_i (1/m)
-  View band_weight;     // T_i
-  View curvature;       // kappa_i (1/m), 0 where no normal
+  View volume;       // V_i = m_i / rho0_i (m^2)
+  View nx, ny;       // colour gradient n_i (1/m)
+  View sx, sy, sw;   // the smoothing sums: sum_j V_j W_ij n_j (1/m) and sum_j V_j W_ij
+  View ux, uy;       // unit normal, (0, 0) where none
+  View has_normal;   // 1 or 0
+  View divergence;   // D_i (1/m)
+  View band_weight;  // T_i
+  View curvature;    // kappa_i (1/m), 0 where no normal
 
   std::size_t size() const { return volume.extent(0); }
 };
@@ -106,7 +106,10 @@ struct ColourGradientPairs : CsfPairSums<MemorySpace, PairArithmetic, 2> {
   ColourGradientPairs(const Kernel& k, const RealView& x_, const RealView& y_,
                       const CsfField<MemorySpace>& f_)
       : CsfPairSums<MemorySpace, PairArithmetic, 2>{{f_.nx, f_.ny}},
-        kernel(k), x(x_), y(y_), f(f_) {}
+        kernel(k),
+        x(x_),
+        y(y_),
+        f(f_) {}
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
 
@@ -156,7 +159,10 @@ struct GradientSmoothingPairs : CsfPairSums<MemorySpace, PairArithmetic, 3> {
   GradientSmoothingPairs(const Kernel& k, const RealView& x_, const RealView& y_,
                          const CsfField<MemorySpace>& f_)
       : CsfPairSums<MemorySpace, PairArithmetic, 3>{{f_.sx, f_.sy, f_.sw}},
-        kernel(k), x(x_), y(y_), f(f_) {}
+        kernel(k),
+        x(x_),
+        y(y_),
+        f(f_) {}
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
 
@@ -216,7 +222,10 @@ struct CurvaturePairs : CsfPairSums<MemorySpace, PairArithmetic, 2> {
   CurvaturePairs(const Kernel& k, const RealView& x_, const RealView& y_,
                  const CsfField<MemorySpace>& f_)
       : CsfPairSums<MemorySpace, PairArithmetic, 2>{{f_.divergence, f_.band_weight}},
-        kernel(k), x(x_), y(y_), f(f_) {}
+        kernel(k),
+        x(x_),
+        y(y_),
+        f(f_) {}
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
 

@@ -29,7 +29,11 @@ struct SplinePairForce {
   Real inv_h1 = 1, inv_h2 = 1;  // multiplied, not divided: a division is four multiplies' time
   SplinePairForce() = default;
   SplinePairForce(Real range, Real ratio, Real repulsion, Real attraction)
-      : h2(range), h1(ratio * range), a(repulsion), b(attraction), inv_h1(1 / (ratio * range)),
+      : h2(range),
+        h1(ratio * range),
+        a(repulsion),
+        b(attraction),
+        inv_h1(1 / (ratio * range)),
         inv_h2(1 / range) {}
   // Both pieces computed and masked, not branched: the capillary pair loop vectorises.
   template <class S>

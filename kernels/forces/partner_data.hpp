@@ -9,8 +9,8 @@
 // loop by its narrowest element type. One 32-bit load in the 8-candidate block loop asks for
 // vectors of 16 ints, longer than the block, so GCC 12 falls back to 256-bit vectors and every
 // double of the block takes two registers. With 64-bit data only, a block is one AVX-512 vector:
-// the dam-break step runs 12 % faster (docs/performance.md, one AVX-512 vector per block). The cost is 32 bytes per
-// particle and one pass over the particles per force evaluation.
+// the dam-break step runs 12 % faster (docs/performance.md, one AVX-512 vector per block). The cost
+// is 32 bytes per particle and one pass over the particles per force evaluation.
 #include "core/types.hpp"
 #include "eos/material_params.hpp"
 

@@ -5,8 +5,8 @@
 // It is time-reversible and conserves momentum to round-off when all pair forces are
 // antisymmetric. Velocity-dependent forces are evaluated with the half-step velocity.
 // During a relaxation phase each kick also multiplies fluid velocities by exp(-zeta dt/2)
-// (exact decay of dv/dt = -zeta v over the half step). Solids do not kick: the drift moves them by the exact integral of their prescribed velocity
-// and sets their velocity to its value at t + dt.
+// (exact decay of dv/dt = -zeta v over the half step). Solids do not kick: the drift moves them by
+// the exact integral of their prescribed velocity and sets their velocity to its value at t + dt.
 // In float precision (core/precision.hpp) every position and velocity a step stores is rounded
 // to float, as a float code would hold it.
 #include "core/types.hpp"
@@ -26,9 +26,9 @@ struct Leapfrog {
   Kokkos::View<const Real*, MemorySpace> ax, ay;
   Kokkos::View<const int*, MemorySpace> kind, group;
   MotionTable<MemorySpace> motions;  // indexed by group; groups >= extent are fixed
-  Real dt, t;                         // step size and the time at the start of the step
-  Real damping = 1;                   // factor applied to fluid velocities after a kick (<= 1)
-  bool store_float = false;           // round what is stored to float (float precision)
+  Real dt, t;                        // step size and the time at the start of the step
+  Real damping = 1;                  // factor applied to fluid velocities after a kick (<= 1)
+  bool store_float = false;          // round what is stored to float (float precision)
 
   KOKKOS_INLINE_FUNCTION Real stored(const Real v) const {
     return store_float ? Real(static_cast<float>(v)) : v;

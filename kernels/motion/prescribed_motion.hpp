@@ -10,7 +10,7 @@
 namespace capsph {
 
 struct PrescribedMotion {
-  Real vx = 0, vy = 0;      // target velocity V (m/s)
+  Real vx = 0, vy = 0;       // target velocity V (m/s)
   Real start = 0, stop = 0;  // s; stop >= start + ramp
   Real ramp = 0;             // s
 

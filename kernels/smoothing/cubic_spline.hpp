@@ -17,7 +17,8 @@ struct CubicSplineKernel : FromRadius<CubicSplineKernel> {
 
   CubicSplineKernel() = default;
   explicit CubicSplineKernel(Real smoothing_length)
-      : h(smoothing_length), inv_h(1 / smoothing_length),
+      : h(smoothing_length),
+        inv_h(1 / smoothing_length),
         norm(10 / (7 * Real(3.14159265358979323846) * smoothing_length * smoothing_length)) {}
 
   KOKKOS_INLINE_FUNCTION Real support() const { return support_factor * h; }

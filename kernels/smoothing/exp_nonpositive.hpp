@@ -41,18 +41,18 @@ KOKKOS_FORCEINLINE_FUNCTION double exp_nonpositive(const double x) {
   const double r = (x + m * ln2_hi) + m * ln2_lo;
   // Taylor coefficients 1/k!, even and odd halves by Horner in r^2 (two chains half as long).
   const double r2 = r * r;
-  double e = 1.0 / 479001600.0;       // 1/12!
-  e = e * r2 + 1.0 / 3628800.0;       // 1/10!
-  e = e * r2 + 1.0 / 40320.0;         // 1/8!
-  e = e * r2 + 1.0 / 720.0;           // 1/6!
-  e = e * r2 + 1.0 / 24.0;            // 1/4!
-  e = e * r2 + 0.5;                   // 1/2!
-  double o = 1.0 / 6227020800.0;      // 1/13!
-  o = o * r2 + 1.0 / 39916800.0;      // 1/11!
-  o = o * r2 + 1.0 / 362880.0;        // 1/9!
-  o = o * r2 + 1.0 / 5040.0;          // 1/7!
-  o = o * r2 + 1.0 / 120.0;           // 1/5!
-  o = o * r2 + 1.0 / 6.0;             // 1/3!
+  double e = 1.0 / 479001600.0;   // 1/12!
+  e = e * r2 + 1.0 / 3628800.0;   // 1/10!
+  e = e * r2 + 1.0 / 40320.0;     // 1/8!
+  e = e * r2 + 1.0 / 720.0;       // 1/6!
+  e = e * r2 + 1.0 / 24.0;        // 1/4!
+  e = e * r2 + 0.5;               // 1/2!
+  double o = 1.0 / 6227020800.0;  // 1/13!
+  o = o * r2 + 1.0 / 39916800.0;  // 1/11!
+  o = o * r2 + 1.0 / 362880.0;    // 1/9!
+  o = o * r2 + 1.0 / 5040.0;      // 1/7!
+  o = o * r2 + 1.0 / 120.0;       // 1/5!
+  o = o * r2 + 1.0 / 6.0;         // 1/3!
   o = o * r2 + 1.0;
   const double p = (e * r2 + o * r) + 1.0;
   // 2^-m from its exponent bits (unsigned arithmetic: defined whatever the input). memcpy is
@@ -67,7 +67,7 @@ KOKKOS_FORCEINLINE_FUNCTION float exp_nonpositive(const float x_in) {
   constexpr float log2e = 1.44269504f;
   constexpr float ln2_hi = 0.693145752f;  // 0x3f317200: 9 zero bits, m ln2_hi exact for m < 2^9
   constexpr float ln2_lo = 1.42860677e-6f;
-  constexpr float shifter = 12582912.0f;   // 1.5 * 2^23
+  constexpr float shifter = 12582912.0f;  // 1.5 * 2^23
   const float x = x_in > -87.0f ? x_in : -87.0f;
   const float shifted = -x * log2e + shifter;
   const float m = shifted - shifter;

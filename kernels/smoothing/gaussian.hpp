@@ -17,7 +17,8 @@ struct GaussianKernel {
 
   GaussianKernel() = default;
   explicit GaussianKernel(Real smoothing_length)
-      : h(smoothing_length), inv_h2(1 / (smoothing_length * smoothing_length)),
+      : h(smoothing_length),
+        inv_h2(1 / (smoothing_length * smoothing_length)),
         norm(1 / (Real(3.14159265358979323846) * smoothing_length * smoothing_length)) {}
 
   KOKKOS_INLINE_FUNCTION Real support() const { return support_factor * h; }

@@ -25,9 +25,12 @@ inline SmoothingKernelKind parse_smoothing_kernel(const std::string& name) {
 
 inline const char* smoothing_kernel_name(SmoothingKernelKind kind) {
   switch (kind) {
-    case SmoothingKernelKind::gaussian: return GaussianKernel::name;
-    case SmoothingKernelKind::cubic_spline: return CubicSplineKernel::name;
-    case SmoothingKernelKind::wendland_c2: return WendlandC2Kernel::name;
+    case SmoothingKernelKind::gaussian:
+      return GaussianKernel::name;
+    case SmoothingKernelKind::cubic_spline:
+      return CubicSplineKernel::name;
+    case SmoothingKernelKind::wendland_c2:
+      return WendlandC2Kernel::name;
   }
   return "?";
 }
@@ -35,9 +38,12 @@ inline const char* smoothing_kernel_name(SmoothingKernelKind kind) {
 // Support radius (in units of h) of a kernel kind.
 inline Real smoothing_support_factor(SmoothingKernelKind kind) {
   switch (kind) {
-    case SmoothingKernelKind::gaussian: return GaussianKernel::support_factor;
-    case SmoothingKernelKind::cubic_spline: return CubicSplineKernel::support_factor;
-    case SmoothingKernelKind::wendland_c2: return WendlandC2Kernel::support_factor;
+    case SmoothingKernelKind::gaussian:
+      return GaussianKernel::support_factor;
+    case SmoothingKernelKind::cubic_spline:
+      return CubicSplineKernel::support_factor;
+    case SmoothingKernelKind::wendland_c2:
+      return WendlandC2Kernel::support_factor;
   }
   return 0;
 }
@@ -46,9 +52,12 @@ inline Real smoothing_support_factor(SmoothingKernelKind kind) {
 template <class F>
 decltype(auto) with_smoothing_kernel(SmoothingKernelKind kind, Real h, F&& f) {
   switch (kind) {
-    case SmoothingKernelKind::cubic_spline: return f(CubicSplineKernel(h));
-    case SmoothingKernelKind::wendland_c2: return f(WendlandC2Kernel(h));
-    case SmoothingKernelKind::gaussian: break;
+    case SmoothingKernelKind::cubic_spline:
+      return f(CubicSplineKernel(h));
+    case SmoothingKernelKind::wendland_c2:
+      return f(WendlandC2Kernel(h));
+    case SmoothingKernelKind::gaussian:
+      break;
   }
   return f(GaussianKernel(h));
 }

@@ -16,7 +16,8 @@ struct WendlandC2Kernel : FromRadius<WendlandC2Kernel> {
 
   WendlandC2Kernel() = default;
   explicit WendlandC2Kernel(Real smoothing_length)
-      : h(smoothing_length), inv_h(1 / smoothing_length),
+      : h(smoothing_length),
+        inv_h(1 / smoothing_length),
         norm(7 / (4 * Real(3.14159265358979323846) * smoothing_length * smoothing_length)) {}
 
   KOKKOS_INLINE_FUNCTION Real support() const { return support_factor * h; }

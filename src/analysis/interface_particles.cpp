@@ -20,8 +20,8 @@ struct FluidNumberDensity {
 }  // namespace
 
 std::vector<char> find_interface_particles(const ParticleState<Kokkos::HostSpace>& state,
-                                           const CellGrid& grid, SmoothingKernelKind kind,
-                                           Real h, Real spacing, Real fraction) {
+                                           const CellGrid& grid, SmoothingKernelKind kind, Real h,
+                                           Real spacing, Real fraction) {
   // The cell list wraps periodic positions in place: work on a copy.
   ParticleState<Kokkos::HostSpace> s;
   deep_copy_state(s, state);

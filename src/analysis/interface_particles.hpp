@@ -13,7 +13,7 @@ namespace capsph {
 // Returns, for every particle of the host state, 1 if it is an interface fluid particle.
 // `fraction` in (0, 1): 0.75-0.97 typical. Builds its own cell list over the state.
 std::vector<char> find_interface_particles(const ParticleState<Kokkos::HostSpace>& state,
-                                           const CellGrid& grid, SmoothingKernelKind kernel,
-                                           Real h, Real spacing, Real fraction);
+                                           const CellGrid& grid, SmoothingKernelKind kernel, Real h,
+                                           Real spacing, Real fraction);
 
 }  // namespace capsph

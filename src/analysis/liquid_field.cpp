@@ -27,9 +27,9 @@ LiquidField::LiquidField(const ParticleState<Kokkos::HostSpace>& state, const Ce
     ++k;
   }
   cells_.build(grid, fluid_);
-  scale_ = with_smoothing_kernel(kernel, h, [&](auto w) {
-    return 1 / lattice_kernel_sum(w, spacing);
-  }) * spacing * spacing;
+  scale_ =
+      with_smoothing_kernel(kernel, h, [&](auto w) { return 1 / lattice_kernel_sum(w, spacing); }) *
+      spacing * spacing;
 }
 
 Real LiquidField::colour(Real x, Real y) const {

@@ -92,7 +92,8 @@ std::string theta_inputs_of(const Scene& scene, const ThetaCalibrationSettings& 
   o << describe_scene(anonymous) << "\nratios =";
   for (double r : s.ratios) o << ' ' << toml_float(r);
   o << "\nadvancing = " << s.advancing << "\nreceding = " << s.receding
-    << "\nbranch = " << branch_name(s.branch) << "\nsample_interval = " << toml_float(s.sample_interval)
+    << "\nbranch = " << branch_name(s.branch)
+    << "\nsample_interval = " << toml_float(s.sample_interval)
     << "\nsteady_window = " << toml_float(s.steady_window)
     << "\nsteady_tolerance = " << toml_float(s.steady_tolerance)
     << "\nmax_time = " << toml_float(s.max_time) << "\ncode = " << git_description() << "\n";
@@ -107,7 +108,8 @@ void print_theta(const ThetaCalibration& c, std::ostream& out) {
   if (rec) out << "  rec (fit)  rec (cap)";
   out << "\n";
   for (std::size_t k = 0; k < c.ratios.size(); ++k) {
-    const double young = std::acos(std::fmax(-1.0, std::fmin(1.0, 2 * c.ratios[k] - 1))) * 180 / M_PI;
+    const double young =
+        std::acos(std::fmax(-1.0, std::fmin(1.0, 2 * c.ratios[k] - 1))) * 180 / M_PI;
     std::snprintf(line, sizeof line, "  %-9.4g  %-11.4e  %-11.1f", c.ratios[k],
                   c.ratios[k] * c.liquid_strength, young);
     out << line;
@@ -200,7 +202,8 @@ int calibrate_contact_angle_command(const CalibrateArguments& args, const Scene&
   const ThetaCalibration c = with_execution_space(args.backend, [&](auto space) {
     return run_theta<typename decltype(space)::type>(scene, settings);
   });
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::filesystem::create_directories(file.parent_path().empty() ? "." : file.parent_path());
   write_text_atomically(file, theta_calibration_toml(c, inputs, backend_name(args.backend)));
 
@@ -247,8 +250,8 @@ int calibrate_command(const CalibrateArguments& args, std::ostream& out) {
       if (toml::find<std::string>(cached, "calibration", "inputs_fingerprint") == key) {
         out << "capsph calibrate: " << file.string() << " matches the inputs (" << key
             << "); reusing it (--force recomputes)\n"
-            << "  calibration_ratio = "
-            << toml::find<double>(cached, "result", "calibration_ratio") << "\n";
+            << "  calibration_ratio = " << toml::find<double>(cached, "result", "calibration_ratio")
+            << "\n";
         return 0;
       }
     } catch (const std::exception&) {

@@ -22,7 +22,7 @@ struct CalibrateArguments {
   std::vector<double> radii;  // m; empty: the calibration's default (12, 18, 24 spacings)
   std::string out;            // calibration file; default output/calibration/<scene name>.toml
   Backend backend = Backend::openmp;
-  bool force = false;         // recompute even when the file matches the inputs
+  bool force = false;  // recompute even when the file matches the inputs
   // Contact angle (--contact-angle): ratios s_ls/s_ll (empty: 0.25, 0.5, 0.8, 0.95) and the
   // branch: "advancing" (default), "receding" or "both" (fit on advancing, receding reported).
   bool contact_angle = false;

@@ -62,8 +62,8 @@ std::string version_text() {
 
 // What --backend accepts in this build; the first is the default.
 std::string backend_help() {
-  return "Kokkos backend: " + capsph::available_backends_text() + " (default: " +
-         capsph::backend_name(capsph::available_backends().front()) + ")";
+  return "Kokkos backend: " + capsph::available_backends_text() +
+         " (default: " + capsph::backend_name(capsph::available_backends().front()) + ")";
 }
 
 // Kokkos for the duration of a command; finalised on every exit path, exceptions included.
@@ -127,9 +127,12 @@ int run_command(const RunArguments& args, const std::string& command_line) {
   const capsph::RunResult result = capsph::run_scene(scene, options, std::cerr);
   capsph::print_summary(result.summary, options.output_dir, std::cout);
   switch (result.end) {
-    case capsph::RunEnd::completed: return success;
-    case capsph::RunEnd::diverged: return diverged;
-    case capsph::RunEnd::interrupted: return stopped_by_signal_base + result.signal;
+    case capsph::RunEnd::completed:
+      return success;
+    case capsph::RunEnd::diverged:
+      return diverged;
+    case capsph::RunEnd::interrupted:
+      return stopped_by_signal_base + result.signal;
   }
   return runtime_failure;
 }
@@ -169,19 +172,22 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: OMP_NUM_THREADS)")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
-  run_cmd->add_option("--checkpoint-every", run.checkpoint_every,
-                      "write DIR/checkpoint.h5 every SECONDS of simulated time (default: only at "
-                      "the end and when stopped by SIGINT or SIGTERM)")
+  run_cmd
+      ->add_option("--checkpoint-every", run.checkpoint_every,
+                   "write DIR/checkpoint.h5 every SECONDS of simulated time (default: only at "
+                   "the end and when stopped by SIGINT or SIGTERM)")
       ->check(CLI::NonNegativeNumber)
       ->type_name("SECONDS");
-  run_cmd->add_option("--restart", run.restart,
-                      "continue the run in DIR from DIR/checkpoint.h5 (same scene and --set "
-                      "overrides), reproducing the uninterrupted run bit for bit")
+  run_cmd
+      ->add_option("--restart", run.restart,
+                   "continue the run in DIR from DIR/checkpoint.h5 (same scene and --set "
+                   "overrides), reproducing the uninterrupted run bit for bit")
       ->type_name("DIR");
-  run_cmd->add_option("--start-from", run.start_from,
-                      "start from the particle state and clock of another run's checkpoint "
-                      "(a checkpoint.h5 or its run directory) instead of the scene's lattice; "
-                      "the particles must be the ones this scene builds")
+  run_cmd
+      ->add_option("--start-from", run.start_from,
+                   "start from the particle state and clock of another run's checkpoint "
+                   "(a checkpoint.h5 or its run directory) instead of the scene's lattice; "
+                   "the particles must be the ones this scene builds")
       ->type_name("CHECKPOINT")
       ->excludes("--restart");
   run_cmd->footer(exit_code_text);
@@ -191,7 +197,10 @@ int main(int argc, char** argv) {
   int calibrate_threads = 0;
   CLI::App* calibrate_cmd = app.add_subcommand(
       "calibrate", "measure the surface tension a pair-force set-up produces (Laplace drops)");
-  calibrate_cmd->add_option("scene", calibrate.scene, "a Laplace-drop scene (cases/laplace_drop.toml) or a sessile one (cases/sessile_drop.toml)")
+  calibrate_cmd
+      ->add_option("scene", calibrate.scene,
+                   "a Laplace-drop scene (cases/laplace_drop.toml) or a sessile one "
+                   "(cases/sessile_drop.toml)")
       ->required();
   calibrate_cmd->add_option("--radii", calibrate.radii, "drop radii (m); default 12, 18, 24 L0")
       ->delimiter(',');
@@ -205,24 +214,29 @@ int main(int argc, char** argv) {
   calibrate_cmd->add_flag("--contact-angle", calibrate.contact_angle,
                           "calibrate the static contact angle against s_ls/s_ll from sessile drops "
                           "(docs/sessile.md) instead of sigma (a sessile scene selects it itself)");
-  calibrate_cmd->add_option("--ratios", calibrate.ratios,
-                            "s_ls/s_ll of the sessile runs (default 0.25,0.5,0.8,0.95)")
+  calibrate_cmd
+      ->add_option("--ratios", calibrate.ratios,
+                   "s_ls/s_ll of the sessile runs (default 0.25,0.5,0.8,0.95)")
       ->delimiter(',');
-  calibrate_cmd->add_option("--branch", calibrate.branch,
-                            "advancing (default), receding or both (fit on advancing)")
+  calibrate_cmd
+      ->add_option("--branch", calibrate.branch,
+                   "advancing (default), receding or both (fit on advancing)")
       ->check(CLI::IsMember({"advancing", "receding", "both"}));
 
   capsph::StudyArguments study;
   CLI::App* study_cmd = app.add_subcommand(
-      "study", "dynamic contact angle vs capillary number: many runs of a tube scene, fitted "
-               "(docs/study.md)");
+      "study",
+      "dynamic contact angle vs capillary number: many runs of a tube scene, fitted "
+      "(docs/study.md)");
   study_cmd->add_option("study_file", study.study_file, "study file (TOML, see docs/study.md)")
       ->required();
   study_cmd->add_option("--out", study.out, "output directory (default output/study/<name>)");
-  study_cmd->add_option("--jobs", study.jobs,
-                        "runs at once (default: the study file's jobs, else cores / threads)")
+  study_cmd
+      ->add_option("--jobs", study.jobs,
+                   "runs at once (default: the study file's jobs, else cores / threads)")
       ->check(CLI::PositiveNumber);
-  study_cmd->add_option("--threads", study.threads, "threads per run (default: the study file's, 1)")
+  study_cmd
+      ->add_option("--threads", study.threads, "threads per run (default: the study file's, 1)")
       ->check(CLI::PositiveNumber);
   study_cmd->add_option("--backend", study.backend,
                         "backend of every run: " + capsph::available_backends_text());

@@ -56,7 +56,6 @@ void print_setting(const TradeoffProblem& p, const TradeoffSetting& s, std::ostr
       << "\n";
 }
 
-
 }  // namespace
 
 int choose_command(const ChooseArguments& args, std::ostream& out, std::ostream& err) {
@@ -90,9 +89,9 @@ int choose_command(const ChooseArguments& args, std::ostream& out, std::ostream&
         << ". Re-measure with scripts/tradeoff --update-table (docs/tradeoff.md).\n";
 
   out << p.name << ": " << p.title << "\n"
-      << "  reference " << figure(p.reference, 6) << " " << p.unit << " ("
-      << p.reference_source << "); measured with capsph " << p.code_version << " ("
-      << p.git_description << "), physics revision " << p.physics_revision << "\n"
+      << "  reference " << figure(p.reference, 6) << " " << p.unit << " (" << p.reference_source
+      << "); measured with capsph " << p.code_version << " (" << p.git_description
+      << "), physics revision " << p.physics_revision << "\n"
       << "  wall model: " << wall_model(p) << "\n"
       << "  wanted: error at most " << bound_text(p, target) << "; " << c.candidates
       << " measured settings, one knob at a time (" << table.file << ")\n"

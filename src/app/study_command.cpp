@@ -72,15 +72,15 @@ void make_figures(const fs::path& out, std::ostream& log) {
   if (r.outcomes.front().succeeded())
     log << "figures: " << (out / "figures").string() << "\n";
   else
-    log << "figures: FAILED (exit " << r.outcomes.front().exit_code << "), see "
-        << job.log.string() << "\n";
+    log << "figures: FAILED (exit " << r.outcomes.front().exit_code << "), see " << job.log.string()
+        << "\n";
 }
 
 // Everything that can be wrong with the input, found on every rank before any file is written.
 struct StudyInputs {
   StudyConfig config;
   std::vector<StudyRun> runs;
-  std::vector<std::string> warnings;  // of the study protocol
+  std::vector<std::string> warnings;    // of the study protocol
   std::vector<std::string> parameters;  // each run's resolved parameters, as it will record them
   std::string scene_text, scene_name;
   StudyRun relaxation;
@@ -136,7 +136,8 @@ std::string prepare(const StudyArguments& args, const StudyInputs& in, int jobs,
     ensure_directory(relax_dir);
     const ChildJob job = run_job(args, in, in.relaxation, relax_dir, config.threads * jobs, {});
     out << "capsph study " << config.name << ": relaxing the scene to t = " << config.relax
-        << " s (" << relax_dir.string() << ")\n" << std::flush;
+        << " s (" << relax_dir.string() << ")\n"
+        << std::flush;
     const LaunchReport r = launch_children({job}, 1, "", nullptr, nullptr,
                                            [] { return StopSignalHandler::pending() != 0; });
     const ChildOutcome& o = r.outcomes.front();
@@ -173,7 +174,7 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
   const StudyConfig& config = in.config;
   const std::vector<StudyRun>& runs = in.runs;
   const std::string& scene_text = in.scene_text;
-  const int jobs = args.jobs > 0 ? args.jobs
+  const int jobs = args.jobs > 0     ? args.jobs
                    : config.jobs > 0 ? config.jobs
                                      : default_jobs(config.threads);
   if (args.check) {
@@ -212,13 +213,13 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
     costs.push_back(runs[i].end - in.relaxation.end);
   }
   if (ranks.root())
-    out << "capsph study " << config.name << ": " << runs.size() << " runs, "
-        << jobs_to_run.size() << " to run, " << jobs << " at once"
+    out << "capsph study " << config.name << ": " << runs.size() << " runs, " << jobs_to_run.size()
+        << " to run, " << jobs << " at once"
         << (ranks.size() > 1 ? " on each of " + std::to_string(ranks.size()) + " ranks" : "")
-        << ", output " << out_dir.string() << "\n" << std::flush;
-  const DistributedReport report =
-      run_distributed(ranks, jobs_to_run, costs, jobs, out,
-                      [] { return StopSignalHandler::pending() != 0; });
+        << ", output " << out_dir.string() << "\n"
+        << std::flush;
+  const DistributedReport report = run_distributed(
+      ranks, jobs_to_run, costs, jobs, out, [] { return StopSignalHandler::pending() != 0; });
   if (!ranks.root()) return std::stoi(ranks.broadcast({}));  // rank 0's exit code
 
   const RelaxedAngle relaxed =
@@ -238,9 +239,9 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
     const DistributedOutcome& d = report.outcomes[k];
     if (ranks.size() > 1 && !d.outcome.succeeded())
       out << "  " << d.outcome.name << " FAILED on rank " << d.rank << " (" << d.host << "): "
-          << (d.outcome.started ? "exit " + std::to_string(d.outcome.exit_code)
-                                : d.outcome.error.empty() ? std::string("not started (stopped)")
-                                                          : d.outcome.error)
+          << (d.outcome.started         ? "exit " + std::to_string(d.outcome.exit_code)
+              : d.outcome.error.empty() ? std::string("not started (stopped)")
+                                        : d.outcome.error)
           << ", log " << jobs_to_run[k].log.string() << "\n";
   }
   for (std::size_t k = 0; k < jobs_to_run.size(); ++k) {
@@ -248,8 +249,8 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
     const ChildOutcome& o = report.outcomes[k].outcome;
     res.exit_code = o.started ? o.exit_code : -1;
     if (!o.succeeded()) continue;
-    const CachedRun record = find_cached_run(runs_dir / res.run.name, scene_text,
-                                             parameters[job_run[k]]);
+    const CachedRun record =
+        find_cached_run(runs_dir / res.run.name, scene_text, parameters[job_run[k]]);
     res.completed = record.reusable;
     res.wall_seconds = record.reusable ? record.wall_time : o.wall_seconds;
     if (!record.reusable) res.exit_code = 1;  // exited 0 without a matching record: a failure
@@ -268,12 +269,11 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
   // The rest branch's drift over every moving run's theta window (run_analysis.hpp: creep).
   for (const StudyRunResult& rest : results) {
     if (!rest.run.rest || !rest.measured.measured) continue;
-    const SeriesTable rest_series =
-        read_series((runs_dir / rest.run.name / "series.csv").string());
+    const SeriesTable rest_series = read_series((runs_dir / rest.run.name / "series.csv").string());
     for (StudyRunResult& res : results)
       if (res.measured.measured && !res.run.rest && res.run.interfacial == rest.run.interfacial) {
-        const double drift = mean_probe_angle(rest_series, config.probes,
-                                              res.measured.theta.begin, res.measured.theta.end);
+        const double drift = mean_probe_angle(rest_series, config.probes, res.measured.theta.begin,
+                                              res.measured.theta.end);
         if (std::isfinite(drift)) res.measured.creep = drift - relaxed.theta.mean;
       }
   }
@@ -301,8 +301,10 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
   int code = 0;
   for (const StudyRunResult& r : results)
     if (!r.completed) code = 1;
-  if (const int signal = StopSignalHandler::pending()) code = 128 + signal;
-  else if (!args.no_figures) make_figures(out_dir, out);
+  if (const int signal = StopSignalHandler::pending())
+    code = 128 + signal;
+  else if (!args.no_figures)
+    make_figures(out_dir, out);
   ranks.broadcast(std::to_string(code));
   return code;
 }
@@ -324,7 +326,8 @@ int study_command(const StudyArguments& args, const std::string& command_line, s
       return exit_code_of(e);
     }
     std::cerr << "capsph: error on rank " << ranks.rank() << " (" << ranks.host()
-              << "): " << e.what() << "\n" << std::flush;
+              << "): " << e.what() << "\n"
+              << std::flush;
     ranks.abort(exit_code_of(e));
   }
 }

@@ -18,7 +18,7 @@ struct StudyArguments {
   std::string backend;  // passed to every run; empty: the runs' default
   bool force = false;   // rerun even the runs whose directories match
   bool no_figures = false;
-  bool check = false;   // read and plan everything, print the plan, run and write nothing
+  bool check = false;  // read and plan everything, print the plan, run and write nothing
 };
 
 // Returns the exit code: 0 every run completed (a fit may still lack points), 1 a run failed

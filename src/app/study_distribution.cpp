@@ -61,10 +61,9 @@ int decode(const std::string& text, int rank, const std::string& host,
 }  // namespace
 
 DistributedReport run_distributed(const StudyRanks& ranks, const std::vector<ChildJob>& jobs,
-                                  const std::vector<double>& costs, int per_rank,
-                                  std::ostream& out, const std::function<bool()>& should_stop) {
-  std::vector<std::size_t> mine =
-      items_of_rank(assign_to_ranks(costs, ranks.size()), ranks.rank());
+                                  const std::vector<double>& costs, int per_rank, std::ostream& out,
+                                  const std::function<bool()>& should_stop) {
+  std::vector<std::size_t> mine = items_of_rank(assign_to_ranks(costs, ranks.size()), ranks.rank());
   // Longest first on the rank's own cores too: a long run started last would run alone at the
   // end (docs/study.md, Scheduling).
   std::stable_sort(mine.begin(), mine.end(),
@@ -76,7 +75,8 @@ DistributedReport run_distributed(const StudyRanks& ranks, const std::vector<Chi
   std::size_t done = 0;
   const LaunchReport report = launch_children(
       my_jobs, per_rank, "",
-      [&](const ChildJob& j) { out << prefix << "  started  " << j.name << "\n" << std::flush; },
+      [&](const ChildJob& j) { out << prefix << "  started  " << j.name << "\n"
+                                   << std::flush; },
       [&](const ChildOutcome& o) {
         ++done;
         out << prefix << "  [" << done << "/" << my_jobs.size() << "] " << o.name;
@@ -92,9 +92,8 @@ DistributedReport run_distributed(const StudyRanks& ranks, const std::vector<Chi
       },
       should_stop);
 
-  const std::vector<std::string> texts =
-      ranks.gather(std::to_string(ranks.rank()) + "\t" + ranks.host() + "\n" +
-                   encode(mine, report));
+  const std::vector<std::string> texts = ranks.gather(std::to_string(ranks.rank()) + "\t" +
+                                                      ranks.host() + "\n" + encode(mine, report));
   DistributedReport merged;
   if (!ranks.root()) return merged;
   merged.outcomes.resize(jobs.size());

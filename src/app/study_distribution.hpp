@@ -27,7 +27,7 @@ struct DistributedReport {
 // to `out`, prefixed "[rank R] " when there are several ranks; should_stop as in
 // launch_children (each rank asks its own).
 DistributedReport run_distributed(const StudyRanks& ranks, const std::vector<ChildJob>& jobs,
-                                  const std::vector<double>& costs, int per_rank,
-                                  std::ostream& out, const std::function<bool()>& should_stop);
+                                  const std::vector<double>& costs, int per_rank, std::ostream& out,
+                                  const std::function<bool()>& should_stop);
 
 }  // namespace capsph

@@ -66,7 +66,8 @@ StudyRanks::StudyRanks() : host_(host_name()) {
   if (launched > 1)
     throw std::invalid_argument(
         "this capsph was built without MPI, but an MPI launcher started " +
-        std::to_string(launched) + " processes: each would run the whole study into the same "
+        std::to_string(launched) +
+        " processes: each would run the whole study into the same "
         "directory. Run `capsph study` once, or rebuild with MPI (scripts/setup installs "
         "OpenMPI; CMake's CAPSPH_ENABLE_MPI)");
 #endif
@@ -110,8 +111,8 @@ std::vector<std::string> StudyRanks::gather(const std::string& text) const {
     wait_politely(request);
     std::vector<std::string> out;
     for (std::size_t r = 0; r < lengths.size(); ++r)
-      out.push_back(all.substr(static_cast<std::size_t>(offsets[r]),
-                               static_cast<std::size_t>(lengths[r])));
+      out.push_back(
+          all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(lengths[r])));
     return out;
   }
 #endif

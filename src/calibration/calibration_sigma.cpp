@@ -82,7 +82,7 @@ SigmaCalibration calibrate_surface_tension(const Scene& scene,
   return cal;
 }
 
-#define CAPSPH_INSTANTIATE_SIGMA_CALIBRATION(Space)                      \
+#define CAPSPH_INSTANTIATE_SIGMA_CALIBRATION(Space)                        \
   template SigmaCalibration calibrate_surface_tension<Space>(const Scene&, \
                                                              const CalibrationSettings&);
 CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_INSTANTIATE_SIGMA_CALIBRATION)

@@ -130,10 +130,10 @@ LowestFluid lowest_fluid(const ParticleState<typename ExecSpace::memory_space>& 
   LowestFluid low;
   Kokkos::parallel_reduce("capsph::lowest_fluid", all, LowestFluidY<Memory>{s.y, s.kind},
                           Kokkos::Min<Real>(low.y));
-  Kokkos::parallel_reduce("capsph::nearest_wall_distance", all,
-                          NearestWallDistance<Memory>{s.x, s.y, s.kind, wall.column_x,
-                                                      wall.top_row, spacing},
-                          Kokkos::Min<Real>(low.solid_distance));
+  Kokkos::parallel_reduce(
+      "capsph::nearest_wall_distance", all,
+      NearestWallDistance<Memory>{s.x, s.y, s.kind, wall.column_x, wall.top_row, spacing},
+      Kokkos::Min<Real>(low.solid_distance));
   return low;
 }
 
@@ -154,7 +154,8 @@ SessileRun run_sessile(const Scene& base, const Pair& pair, Real ratio, ThetaBra
     const Real cx = 0.5 * (b.min[0] + b.max[0]), w = b.max[0] - b.min[0], hgt = b.max[1] - b.min[1];
     b.min = {cx - w, b.min[1]};
     b.max = {cx + w, b.min[1] + 0.5 * hgt};
-    if (b.min[0] - s.pair_force.range < s.domain.xmin || b.max[0] + s.pair_force.range > s.domain.xmax)
+    if (b.min[0] - s.pair_force.range < s.domain.xmin ||
+        b.max[0] + s.pair_force.range > s.domain.xmax)
       bad_scene("the receding film (block '" + b.name + "' twice as wide) does not fit the domain");
   }
   const auto clock0 = std::chrono::steady_clock::now();
@@ -185,7 +186,8 @@ SessileRun run_sessile(const Scene& base, const Pair& pair, Real ratio, ThetaBra
       next = sim.time() + settings.sample_interval;
       while (t[first] < sim.time() - settings.steady_window - 1e-12) ++first;
       if (sim.time() >= settings.steady_window - 1e-12 && t.size() - first >= 3) {
-        const std::vector<Real> wt(t.begin() + first, t.end()), wa(fitted.begin() + first, fitted.end());
+        const std::vector<Real> wt(t.begin() + first, t.end()),
+            wa(fitted.begin() + first, fitted.end());
         const Line l = least_squares(wt, wa);
         const auto mm = std::minmax_element(wa.begin(), wa.end());
         const Real change = std::fabs(l.slope * (wt.back() - wt.front()));
@@ -244,7 +246,6 @@ bool ThetaCalibration::has(ThetaBranch b) const {
   return !v.empty() && std::all_of(v.begin(), v.end(), [](Real d) { return d >= 0; });
 }
 
-
 SessileWall find_sessile_wall(const ParticleState<Kokkos::HostSpace>& state, Real spacing) {
   SessileWall w;
   w.top_row = -1e300;
@@ -289,7 +290,10 @@ SessileAngle measure_sessile_angle(const ParticleState<Kokkos::HostSpace>& state
   a.left = l.valid ? l.degrees : 0;
   a.right = r.valid ? r.degrees : 0;
   a.valid = l.valid || r.valid;
-  a.fitted = l.valid && r.valid ? 0.5 * (a.left + a.right) : l.valid ? a.left : r.valid ? a.right : a.cap;
+  a.fitted = l.valid && r.valid ? 0.5 * (a.left + a.right)
+             : l.valid          ? a.left
+             : r.valid          ? a.right
+                                : a.cap;
   return a;
 }
 
@@ -328,8 +332,7 @@ ThetaCalibration calibrate_contact_angle(const Scene& scene,
   if ((settings.branch == ThetaBranch::advancing && !settings.advancing) ||
       (settings.branch == ThetaBranch::receding && !settings.receding))
     bad_scene(std::string("the fit's branch (") + branch_name(settings.branch) + ") is not run");
-  if (!(settings.sample_interval > 0) || !(settings.steady_window > 0) ||
-      !(settings.max_time > 0))
+  if (!(settings.sample_interval > 0) || !(settings.steady_window > 0) || !(settings.max_time > 0))
     bad_scene("sample_interval, steady_window and max_time must be positive");
   std::vector<Real> ratios = settings.ratios;
   if (ratios.empty()) ratios = {0.25, 0.5, 0.8, 0.95};
@@ -370,12 +373,13 @@ ThetaCalibration calibrate_contact_angle(const Scene& scene,
   if (settings.advancing && settings.receding) {
     const ThetaBranch o =
         cal.branch == ThetaBranch::advancing ? ThetaBranch::receding : ThetaBranch::advancing;
-    cal.other = fit_theta(o, cal.ratios, o == ThetaBranch::advancing ? cal.advancing : cal.receding);
+    cal.other =
+        fit_theta(o, cal.ratios, o == ThetaBranch::advancing ? cal.advancing : cal.receding);
   }
   return cal;
 }
 
-#define CAPSPH_INSTANTIATE_THETA_CALIBRATION(Space)                    \
+#define CAPSPH_INSTANTIATE_THETA_CALIBRATION(Space)                      \
   template ThetaCalibration calibrate_contact_angle<Space>(const Scene&, \
                                                            const ThetaCalibrationSettings&);
 CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_INSTANTIATE_THETA_CALIBRATION)
@@ -385,7 +389,8 @@ Real ratio_for_contact_angle(const ThetaCalibration& cal, Real degrees, ThetaBra
   if (!cal.has(branch))
     throw std::invalid_argument(where + "contact_angle: the " + branch_name(branch) +
                                 " branch was not calibrated (capsph calibrate --contact-angle "
-                                "--branch " + branch_name(branch) + " or both)");
+                                "--branch " +
+                                branch_name(branch) + " or both)");
   const std::vector<Real>& d = branch == ThetaBranch::advancing ? cal.advancing : cal.receding;
   std::vector<Real> r, c;
   for (std::size_t k = 0; k < cal.ratios.size(); ++k)

@@ -66,12 +66,12 @@ SessileAngle measure_sessile_angle(const ParticleState<Kokkos::HostSpace>& state
 
 struct SessileRun {
   ThetaBranch start = ThetaBranch::advancing;
-  Real ratio = 0;       // s_ls/s_ll
-  Real strength = 0;    // s_ls (N/m)
-  SessileAngle final_angle;  // means over the steady window
+  Real ratio = 0;                    // s_ls/s_ll
+  Real strength = 0;                 // s_ls (N/m)
+  SessileAngle final_angle;          // means over the steady window
   Real left_std = 0, right_std = 0;  // spread over the window (degrees)
-  bool steady = false;  // stopped by the criterion (false: by max_time)
-  Real time = 0;        // s simulated
+  bool steady = false;               // stopped by the criterion (false: by max_time)
+  Real time = 0;                     // s simulated
   long steps = 0;
   Real wall_seconds = 0;
   // The wall test: the lowest fluid particle over every step, and its distance from the top
@@ -81,7 +81,7 @@ struct SessileRun {
   Real min_fluid_y = 0;
   Real min_gap = 0;
   Real min_solid_distance = 0;
-  Real max_speed = 0;   // largest fluid |u| of the final state (m/s)
+  Real max_speed = 0;  // largest fluid |u| of the final state (m/s)
 };
 
 // cos theta against s_ls/s_ll: measured points and the least-squares line through them.
@@ -101,8 +101,8 @@ struct ThetaCalibration {
   std::string file;  // where it was read from (for errors), empty when computed
   std::string inputs_fingerprint;
   ThetaBranch branch = ThetaBranch::advancing;  // the branch scenes get
-  Real liquid_strength = 0;                      // s_ll of the calibration (N/m)
-  std::vector<SessileRun> runs;                  // computed only (the file keeps the table)
+  Real liquid_strength = 0;                     // s_ll of the calibration (N/m)
+  std::vector<SessileRun> runs;                 // computed only (the file keeps the table)
   // The table: per ratio (increasing) the angle of each branch (-1: not measured).
   std::vector<Real> ratios, advancing, receding, advancing_cap, receding_cap;
   ThetaFit fit;    // of `branch`

@@ -108,8 +108,8 @@ class CalibrationFileReader {
   const toml::value* optional(const toml::value& t, const std::string& key) const {
     return t.contains(key) ? &t.at(key) : nullptr;
   }
-  const toml::value& required(const toml::value& t, const std::string& key,
-                              const std::string& path, const std::string& expected) const {
+  const toml::value& required(const toml::value& t, const std::string& key, const std::string& path,
+                              const std::string& expected) const {
     if (!t.contains(key)) fail(&t, path, "missing: expected " + expected);
     return t.at(key);
   }
@@ -135,13 +135,20 @@ class CalibrationFileReader {
 
   static std::string type_of(const toml::value& v) {
     switch (v.type()) {
-      case toml::value_t::integer: return "an integer";
-      case toml::value_t::floating: return "a number";
-      case toml::value_t::boolean: return "a boolean";
-      case toml::value_t::string: return "a string";
-      case toml::value_t::array: return "an array";
-      case toml::value_t::table: return "a table";
-      default: return "a date or time";
+      case toml::value_t::integer:
+        return "an integer";
+      case toml::value_t::floating:
+        return "a number";
+      case toml::value_t::boolean:
+        return "a boolean";
+      case toml::value_t::string:
+        return "a string";
+      case toml::value_t::array:
+        return "an array";
+      case toml::value_t::table:
+        return "a table";
+      default:
+        return "a date or time";
     }
   }
   static std::string format(Real x) {
@@ -169,8 +176,10 @@ ThetaCalibration read_theta_calibration(const std::string& path) {
     std::istringstream text_in(text);
     root = toml::parse(text_in, path);
   } catch (const toml::syntax_error& e) {
-    throw std::invalid_argument(path + ": not a valid TOML file (expected a calibration "
-                                "written by capsph calibrate --contact-angle):\n" + e.what());
+    throw std::invalid_argument(path +
+                                ": not a valid TOML file (expected a calibration "
+                                "written by capsph calibrate --contact-angle):\n" +
+                                e.what());
   } catch (const std::exception& e) {
     throw std::invalid_argument(path + ": cannot read the calibration file: " + e.what());
   }
@@ -201,7 +210,8 @@ ThetaCalibration read_theta_calibration(const std::string& path) {
     in.fail(&head.at("liquid_strength"), "calibration.liquid_strength",
             "expected a positive strength s_ll (N/m)");
 
-  if (!root.contains("point") || !root.at("point").is_array() || root.at("point").as_array().empty())
+  if (!root.contains("point") || !root.at("point").is_array() ||
+      root.at("point").as_array().empty())
     in.fail(root.contains("point") ? &root.at("point") : nullptr, "point",
             "expected a non-empty table of measured points [[point]] ratio = ..., theta_" + branch +
                 " = ... (at least two)");
@@ -239,8 +249,7 @@ ThetaCalibration read_theta_calibration(const std::string& path) {
   cal.fit.slope = in.number(fit, "slope", "fit.slope");
   cal.fit.intercept = in.number(fit, "intercept", "fit.intercept");
   cal.fit.rms_residual = in.number(fit, "rms_residual", "fit.rms_residual");
-  cal.fit.max_residual_degrees =
-      in.number(fit, "max_residual_degrees", "fit.max_residual_degrees");
+  cal.fit.max_residual_degrees = in.number(fit, "max_residual_degrees", "fit.max_residual_degrees");
   const ThetaBranch other =
       cal.branch == ThetaBranch::advancing ? ThetaBranch::receding : ThetaBranch::advancing;
   if (root.contains("other_fit") && cal.has(other)) {
@@ -256,6 +265,5 @@ ThetaCalibration read_theta_calibration(const std::string& path) {
   }
   return cal;
 }
-
 
 }  // namespace capsph

@@ -22,9 +22,12 @@ std::vector<Backend> available_backends() {
 
 std::string backend_name(Backend backend) {
   switch (backend) {
-    case Backend::serial: return "serial";
-    case Backend::openmp: return "openmp";
-    case Backend::cuda: return "cuda";
+    case Backend::serial:
+      return "serial";
+    case Backend::openmp:
+      return "openmp";
+    case Backend::cuda:
+      return "cuda";
   }
   return "?";
 }
@@ -38,8 +41,8 @@ std::string available_backends_text() {
 Backend parse_backend(const std::string& name) {
   for (Backend b : available_backends())
     if (backend_name(b) == name) return b;
-  throw std::invalid_argument("unknown backend '" + name + "' (this build has: " +
-                              available_backends_text() + ")");
+  throw std::invalid_argument("unknown backend '" + name +
+                              "' (this build has: " + available_backends_text() + ")");
 }
 
 }  // namespace capsph

@@ -45,15 +45,19 @@ template <class F>
 decltype(auto) with_execution_space(const Backend backend, F&& f) {
   switch (backend) {
 #ifdef KOKKOS_ENABLE_CUDA
-    case Backend::cuda: return f(ExecutionSpaceTag<Kokkos::Cuda>{});
+    case Backend::cuda:
+      return f(ExecutionSpaceTag<Kokkos::Cuda>{});
 #endif
 #ifdef KOKKOS_ENABLE_OPENMP
-    case Backend::openmp: return f(ExecutionSpaceTag<Kokkos::OpenMP>{});
+    case Backend::openmp:
+      return f(ExecutionSpaceTag<Kokkos::OpenMP>{});
 #endif
 #ifdef KOKKOS_ENABLE_SERIAL
-    case Backend::serial: return f(ExecutionSpaceTag<Kokkos::Serial>{});
+    case Backend::serial:
+      return f(ExecutionSpaceTag<Kokkos::Serial>{});
 #endif
-    default: break;
+    default:
+      break;
   }
   throw std::invalid_argument("backend " + backend_name(backend) +
                               " is not in this build (it has " + available_backends_text() + ")");

@@ -17,15 +17,17 @@ inline Precision parse_precision(const std::string& name) {
   if (name == "double") return Precision::double_;
   if (name == "mixed") return Precision::mixed;
   if (name == "float") return Precision::float_;
-  throw std::invalid_argument("unknown precision '" + name +
-                              "' (expected double, mixed or float)");
+  throw std::invalid_argument("unknown precision '" + name + "' (expected double, mixed or float)");
 }
 
 inline const char* precision_name(Precision p) {
   switch (p) {
-    case Precision::double_: return "double";
-    case Precision::mixed: return "mixed";
-    case Precision::float_: return "float";
+    case Precision::double_:
+      return "double";
+    case Precision::mixed:
+      return "mixed";
+    case Precision::float_:
+      return "float";
   }
   return "?";
 }

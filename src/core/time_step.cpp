@@ -5,9 +5,9 @@
 namespace capsph {
 
 Real TimeStepLimits::smallest() const {
-  return std::fmin(std::fmin(std::fmin(std::fmin(acoustic, viscous), std::fmin(force, capillary)),
-                             interfacial),
-                   term);
+  return std::fmin(
+      std::fmin(std::fmin(std::fmin(acoustic, viscous), std::fmin(force, capillary)), interfacial),
+      term);
 }
 
 std::string TimeStepLimits::binding() const {

@@ -12,10 +12,10 @@
 namespace capsph {
 
 struct TimeStepLimits {
-  Real acoustic = 1e300;   // 0.25 h / c_max
-  Real viscous = 1e300;    // 0.125 h^2 / nu_max
-  Real force = 1e300;      // 0.25 sqrt(h / |a|max)
-  Real capillary = 1e300;  // 0.25 sqrt(rho h^3 / (2 pi sigma))
+  Real acoustic = 1e300;     // 0.25 h / c_max
+  Real viscous = 1e300;      // 0.125 h^2 / nu_max
+  Real force = 1e300;        // 0.25 sqrt(h / |a|max)
+  Real capillary = 1e300;    // 0.25 sqrt(rho h^3 / (2 pi sigma))
   Real interfacial = 1e300;  // 0.5 / k, k the largest interfacial drag rate
   Real term = 1e300;         // the smallest of the self-owned terms' (scene/physics_term.hpp)
   std::string term_name;     // and its name
@@ -30,8 +30,8 @@ struct TimeStepInputs {
   Real max_sound_speed = 0;
   Real max_kinematic_viscosity = 0;
   Real max_acceleration = 0;
-  Real min_density = 0;           // for the capillary limit
-  Real surface_tension = 0;       // sigma (N/m); 0: no capillary limit
+  Real min_density = 0;            // for the capillary limit
+  Real surface_tension = 0;        // sigma (N/m); 0: no capillary limit
   Real interfacial_drag_rate = 0;  // k (1/s); 0: no interfacial limit
   Real term_limit = 0;             // s; 0: no self-owned term limits the step
   std::string term_limit_name;

@@ -22,8 +22,8 @@ struct Box {
 };
 
 struct CellGrid {
-  Real x0 = 0, y0 = 0;                // lower corner of the domain
-  Real length_x = 0, length_y = 0;    // domain size (the period in a periodic direction)
+  Real x0 = 0, y0 = 0;              // lower corner of the domain
+  Real length_x = 0, length_y = 0;  // domain size (the period in a periodic direction)
   Real inv_cell_x = 0, inv_cell_y = 0;
   Real cell_x_size = 0, cell_y_size = 0;
   int nx = 1, ny = 1;

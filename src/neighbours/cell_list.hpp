@@ -96,7 +96,7 @@ class CellList {
   int segments_ = 1;
   Real skin_ = 0;
   Kokkos::View<Real*, memory_space> binned_x_, binned_y_;  // positions at binning, list order
-  IntView keys_;            // cell of each particle
+  IntView keys_;                                           // cell of each particle
   IntView cell_count_;      // particles per cell; reused as the fill cursor
   IntView cell_begin_;      // exclusive scan of the counts, segments x ncells + 1 entries
   IntView cell_particles_;  // particle indices grouped by cell, ascending inside each cell

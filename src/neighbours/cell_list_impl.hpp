@@ -146,11 +146,10 @@ void CellList<ExecSpace>::rebin_by_kind(const CellGrid& grid, ParticleState<memo
 template <class ExecSpace>
 Real CellList<ExecSpace>::max_displacement(const ParticleState<memory_space>& state) const {
   Real max2 = 0;
-  Kokkos::parallel_reduce("capsph::max_displacement",
-                          Kokkos::RangePolicy<ExecSpace>(0, state.size()),
-                          detail::MaxDisplacement<memory_space>{state.x, state.y, binned_x_,
-                                                                binned_y_},
-                          Kokkos::Max<Real>(max2));
+  Kokkos::parallel_reduce(
+      "capsph::max_displacement", Kokkos::RangePolicy<ExecSpace>(0, state.size()),
+      detail::MaxDisplacement<memory_space>{state.x, state.y, binned_x_, binned_y_},
+      Kokkos::Max<Real>(max2));
   return std::sqrt(max2);
 }
 
@@ -163,8 +162,7 @@ template <class ExecSpace>
 CellListView<typename ExecSpace::memory_space> CellList<ExecSpace>::view(Segment segment) const {
   // A list of one segment has no solid segment: its "solid" view is an empty range at the end.
   const int cells = grid_.num_cells(), s = segments_ > 1 ? static_cast<int>(segment) : 0;
-  return {grid_,
-          Kokkos::subview(cell_begin_, Kokkos::make_pair(s * cells, (s + 1) * cells + 1)),
+  return {grid_, Kokkos::subview(cell_begin_, Kokkos::make_pair(s * cells, (s + 1) * cells + 1)),
           cell_particles_, binned_y_, skin_ / 2};
 }
 
@@ -197,13 +195,13 @@ CellListReport CellList<ExecSpace>::build_segments(
     report.first_outside = first;
   }
 
-  Kokkos::parallel_scan("capsph::cell_offsets", Kokkos::RangePolicy<ExecSpace>(0, num_cells + 1),
-                        detail::ExclusiveScanCounts<memory_space>{cell_count_, cell_begin_,
-                                                                  num_cells});
+  Kokkos::parallel_scan(
+      "capsph::cell_offsets", Kokkos::RangePolicy<ExecSpace>(0, num_cells + 1),
+      detail::ExclusiveScanCounts<memory_space>{cell_count_, cell_begin_, num_cells});
   Kokkos::deep_copy(ExecSpace(), count, 0);  // reused as the fill cursor
-  Kokkos::parallel_for("capsph::cell_fill", Kokkos::RangePolicy<ExecSpace>(0, n),
-                       detail::FillCells<memory_space>{keys_, cell_count_, cell_begin_,
-                                                       cell_particles_});
+  Kokkos::parallel_for(
+      "capsph::cell_fill", Kokkos::RangePolicy<ExecSpace>(0, n),
+      detail::FillCells<memory_space>{keys_, cell_count_, cell_begin_, cell_particles_});
   Kokkos::parallel_for("capsph::cell_sort", Kokkos::RangePolicy<ExecSpace>(0, num_cells),
                        detail::SortInsideCells<memory_space>{cell_begin_, cell_particles_});
   // Where the particles were binned, in their current order (reorder() permutes it with them).
@@ -243,8 +241,8 @@ template <class ExecSpace>
 double CellList<ExecSpace>::bytes_per_particle(std::size_t n) const {
   const double per_particle_arrays = 2 * sizeof(int) + 2 * sizeof(Real);  // keys, cell_particles,
                                                                           // binned x and y
-  const double shared = (cell_count_.extent(0) + cell_begin_.extent(0)) * sizeof(int) +
-                        permuter_.scratch_bytes();
+  const double shared =
+      (cell_count_.extent(0) + cell_begin_.extent(0)) * sizeof(int) + permuter_.scratch_bytes();
   return per_particle_arrays + (n > 0 ? shared / n : 0.0);
 }
 

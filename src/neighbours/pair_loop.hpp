@@ -80,8 +80,8 @@ KOKKOS_FORCEINLINE_FUNCTION void for_each_lane(const int begin, const int end, c
 // passes inside = true. Masked, the last block of a run costs one vector loop instead of a
 // lane-by-lane loop with an unpredictable trip count (the dam-break step 4 % faster).
 template <class LaneVisitor>
-KOKKOS_FORCEINLINE_FUNCTION void for_each_lane_giving(const int begin, const int end,
-                                                      const int n, LaneVisitor& visit) {
+KOKKOS_FORCEINLINE_FUNCTION void for_each_lane_giving(const int begin, const int end, const int n,
+                                                      LaneVisitor& visit) {
   int block = begin;
   for (; block < end && block + simd_lanes <= n; block += simd_lanes) {
     CAPSPH_SIMD()
@@ -146,9 +146,9 @@ struct Separation {
   S rx, ry, r2;
 };
 template <class S, class Walk, class PositionView>
-KOKKOS_FORCEINLINE_FUNCTION Separation<S> separation(const Walk& walk, const Real xi,
-                                                     const Real yi, const PositionView& x,
-                                                     const PositionView& y, const PairIndex j) {
+KOKKOS_FORCEINLINE_FUNCTION Separation<S> separation(const Walk& walk, const Real xi, const Real yi,
+                                                     const PositionView& x, const PositionView& y,
+                                                     const PairIndex j) {
   const S rx = static_cast<S>(xi - (x(j) + walk.shift_x));
   const S ry = static_cast<S>(yi - (y(j) + walk.shift_y));
   return {rx, ry, rx * rx + ry * ry};
@@ -177,9 +177,9 @@ KOKKOS_INLINE_FUNCTION RowSpan rows_within(const CellGrid& g, const Real yi, con
 // Visits the list positions >= first of cells [cell_lo, cell_end), if any.
 template <class MemorySpace, class RangeVisitor>
 KOKKOS_FORCEINLINE_FUNCTION void visit_cells(const CellListView<MemorySpace>& cells,
-                                             const int cell_lo, const int cell_end,
-                                             const int first, const Real shift_x,
-                                             const Real shift_y, RangeVisitor& visit) {
+                                             const int cell_lo, const int cell_end, const int first,
+                                             const Real shift_x, const Real shift_y,
+                                             RangeVisitor& visit) {
   const int begin = cells.cell_begin(cell_lo), end = cells.cell_begin(cell_end);
   const int from = begin > first ? begin : first;
   if (from < end) visit(from, end, shift_x, shift_y);
@@ -286,7 +286,7 @@ KOKKOS_INLINE_FUNCTION void for_each_neighbour(const CellListView<MemorySpace>& 
                                                const PositionView& x, const PositionView& y,
                                                const Real xi, const Real yi, const Real cutoff2,
                                                Visitor& visit) {
-  const detail::PairsOfRuns<MemorySpace, PositionView, Visitor> runs{cells, x,       y, xi,
+  const detail::PairsOfRuns<MemorySpace, PositionView, Visitor> runs{cells, x,       y,    xi,
                                                                      yi,    cutoff2, visit};
   for_each_candidate_range(cells, xi, yi, math::sqrt(cutoff2), runs);
 }

@@ -107,7 +107,7 @@ struct Gather {
   Term term;
   CellListView<MemorySpace> partners;
   int first;
-  bool same_segment;  // i's own segment: skip the self pair
+  bool same_segment;                           // i's own segment: skip the self pair
   Kokkos::View<const int*, MemorySpace> list;  // empty: the range; else its entries, -1 none
 
   KOKKOS_INLINE_FUNCTION void operator()(const int k) const {
@@ -138,7 +138,9 @@ struct Sweep {
     const int nx = cells.grid.nx, end = cells.cell_begin((r + 1) * nx);
     const Real cutoff = term.cutoff();
     for (int i = cells.cell_begin(r * nx); i < end; ++i) {
-      SweepWalk<Term> walk{{static_cast<int>(term.x.extent(0))}, term, term.own(i),
+      SweepWalk<Term> walk{{static_cast<int>(term.x.extent(0))},
+                           term,
+                           term.own(i),
                            typename Term::S(cutoff * cutoff)};
       for_each_forward_range(cells, i, walk.own.xi, walk.own.yi, cutoff, walk);
       Real sum[Term::width];
@@ -172,8 +174,8 @@ void gather_pairs(const char* label, const Term& term,
                   const bool same_segment = false) {
   if (list.extent(0) == 0) return;
   Kokkos::parallel_for(label, Kokkos::RangePolicy<ExecSpace>(0, list.extent(0)),
-                       detail::Gather<Term, typename ExecSpace::memory_space>{
-                           term, partners, 0, same_segment, list});
+                       detail::Gather<Term, typename ExecSpace::memory_space>{term, partners, 0,
+                                                                              same_segment, list});
 }
 
 // Every pair of segment `cells` within term.cutoff() evaluated once: j's share by
@@ -183,8 +185,9 @@ void sweep_pairs(const char* label, const Term& term,
                  const CellListView<typename ExecSpace::memory_space>& cells) {
   // A particle binned in row r searches from where it is now, up to the skin's half above the
   // row: its writes reach cut-off + the whole skin above the row.
-  sweep_rows_in_phases<ExecSpace>(label, cells.grid, term.cutoff() + 2 * cells.skin,
-                                  detail::Sweep<Term, typename ExecSpace::memory_space>{term, cells});
+  sweep_rows_in_phases<ExecSpace>(
+      label, cells.grid, term.cutoff() + 2 * cells.skin,
+      detail::Sweep<Term, typename ExecSpace::memory_space>{term, cells});
 }
 
 }  // namespace capsph

@@ -40,12 +40,13 @@ void sweep_rows_in_phases(const char* label, const CellGrid& g, const Real cutof
   using Policy = Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>;
   for (int phase = 0; phase < stride && phase < phased; ++phase) {
     const int rows = (phased - phase + stride - 1) / stride;
-    Kokkos::parallel_for(label, Policy(0, rows, Kokkos::ChunkSize(1)), KOKKOS_LAMBDA(const int k) {
-      sweep.row(phase + k * stride);
-    });
+    Kokkos::parallel_for(
+        label, Policy(0, rows, Kokkos::ChunkSize(1)),
+        KOKKOS_LAMBDA(const int k) { sweep.row(phase + k * stride); });
   }
   for (int r = phased; r < g.ny; ++r)
-    Kokkos::parallel_for(label, Policy(0, 1), KOKKOS_LAMBDA(const int) { sweep.row(r); });
+    Kokkos::parallel_for(
+        label, Policy(0, 1), KOKKOS_LAMBDA(const int) { sweep.row(r); });
 }
 
 }  // namespace capsph

@@ -25,7 +25,8 @@ void sync_file(const fs::path& path) {
   const int rc = ::fsync(fd);
   const int error = errno;
   ::close(fd);
-  if (rc != 0) throw std::runtime_error("fsync of " + quoted(path) + " failed: " + errno_text(error));
+  if (rc != 0)
+    throw std::runtime_error("fsync of " + quoted(path) + " failed: " + errno_text(error));
 }
 
 // Makes the rename itself durable. Best effort: some file systems refuse fsync on directories,
@@ -75,7 +76,8 @@ void write_file_atomically(const fs::path& final_path,
 void write_bytes_atomically(const fs::path& final_path, const void* data, std::size_t size) {
   write_file_atomically(final_path, [data, size](const fs::path& temp) {
     const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw std::runtime_error("cannot create " + quoted(temp) + ": " + errno_text(errno));
+    if (fd < 0)
+      throw std::runtime_error("cannot create " + quoted(temp) + ": " + errno_text(errno));
     try {
       write_all(fd, temp, static_cast<const char*>(data), size);
     } catch (...) {

@@ -57,14 +57,22 @@ namespace {
 // did not reach the disk completely is an error, not a silent truncation.
 herr_t close_id(hid_t id) {
   switch (H5Iget_type(id)) {
-    case H5I_FILE: return H5Fclose(id);
-    case H5I_GROUP: return H5Gclose(id);
-    case H5I_DATASET: return H5Dclose(id);
-    case H5I_DATASPACE: return H5Sclose(id);
-    case H5I_DATATYPE: return H5Tclose(id);
-    case H5I_ATTR: return H5Aclose(id);
-    case H5I_GENPROP_LST: return H5Pclose(id);
-    default: return H5Idec_ref(id) < 0 ? -1 : 0;
+    case H5I_FILE:
+      return H5Fclose(id);
+    case H5I_GROUP:
+      return H5Gclose(id);
+    case H5I_DATASET:
+      return H5Dclose(id);
+    case H5I_DATASPACE:
+      return H5Sclose(id);
+    case H5I_DATATYPE:
+      return H5Tclose(id);
+    case H5I_ATTR:
+      return H5Aclose(id);
+    case H5I_GENPROP_LST:
+      return H5Pclose(id);
+    default:
+      return H5Idec_ref(id) < 0 ? -1 : 0;
   }
 }
 
@@ -131,8 +139,7 @@ void write_string_array_dataset(hid_t loc, const std::string& name,
   for (std::size_t k = 0; k < values.size(); ++k)
     values[k].copy(packed.data() + k * (longest + 1), values[k].size());
   Hdf5Handle type = string_type(longest, what);
-  write_array_dataset(loc, name, {static_cast<hsize_t>(values.size())}, type, type,
-                      packed.data());
+  write_array_dataset(loc, name, {static_cast<hsize_t>(values.size())}, type, type, packed.data());
   type.close(what + ": H5Tclose");
 }
 
@@ -141,8 +148,8 @@ void write_scalar_dataset(hid_t loc, const std::string& name, hid_t file_type, h
   write_array_dataset(loc, name, {}, file_type, memory_type, value);
 }
 
-void write_scalar_attribute(hid_t loc, const std::string& name, hid_t file_type,
-                            hid_t memory_type, const void* value) {
+void write_scalar_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t memory_type,
+                            const void* value) {
   const std::string what = "writing attribute '" + name + "'";
   Hdf5Handle space(H5Screate(H5S_SCALAR), what + ": H5Screate");
   Hdf5Handle attribute(H5Acreate2(loc, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT),
@@ -155,13 +162,13 @@ void write_scalar_attribute(hid_t loc, const std::string& name, hid_t file_type,
 void write_array_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& shape,
                          hid_t file_type, hid_t memory_type, const void* data) {
   const std::string what = "writing dataset '" + name + "'";
-  Hdf5Handle space(shape.empty() ? H5Screate(H5S_SCALAR)
-                                 : H5Screate_simple(static_cast<int>(shape.size()), shape.data(),
-                                                    nullptr),
+  Hdf5Handle space(shape.empty()
+                       ? H5Screate(H5S_SCALAR)
+                       : H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr),
                    what + ": H5Screate");
-  Hdf5Handle set(H5Dcreate2(loc, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT,
-                            H5P_DEFAULT),
-                 what + ": H5Dcreate2");
+  Hdf5Handle set(
+      H5Dcreate2(loc, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      what + ": H5Dcreate2");
   hsize_t count = 1;
   for (hsize_t extent : shape) count *= extent;
   if (count > 0)

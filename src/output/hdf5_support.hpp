@@ -78,8 +78,8 @@ void write_string_array_dataset(hid_t loc, const std::string& name,
 // Scalars: `file_type` is e.g. H5T_IEEE_F64LE, H5T_STD_I64LE; `memory_type` matches *value.
 void write_scalar_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t memory_type,
                           const void* value);
-void write_scalar_attribute(hid_t loc, const std::string& name, hid_t file_type,
-                            hid_t memory_type, const void* value);
+void write_scalar_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t memory_type,
+                            const void* value);
 // A contiguous array of the given shape (rows-major, as C stores it).
 void write_array_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& shape,
                          hid_t file_type, hid_t memory_type, const void* data);

@@ -20,15 +20,15 @@ std::string command_line_string(int argc, const char* const* argv);
 
 struct RunInfo {
   std::string scene_name;
-  std::string scene_file;   // path of the scene file as given
-  std::string scene_text;   // its full text
-  std::string parameters;   // the resolved parameters (defaults and overrides applied), TOML
+  std::string scene_file;  // path of the scene file as given
+  std::string scene_text;  // its full text
+  std::string parameters;  // the resolved parameters (defaults and overrides applied), TOML
   std::string code_version = version_string();
   std::string git_description = capsph::git_description();
   int physics_revision = capsph::physics_revision;  // core/physics_revision.hpp
   std::string kokkos_version = compat::kokkos_version_string();
   std::string build = build_description();  // compiler and flags (last bits depend on them)
-  std::string backend;      // "serial" or "openmp"
+  std::string backend;                      // "serial" or "openmp"
   int threads = 1;
   std::string start_time = iso8601_utc_now();
   std::string command_line;

@@ -14,13 +14,27 @@ std::string toml_string(const std::string& text, bool multiline) {
   for (const char ch : text) {
     const unsigned char c = static_cast<unsigned char>(ch);
     switch (ch) {
-      case '"': out += "\\\""; break;  // always: """ must not close the string early
-      case '\\': out += "\\\\"; break;
-      case '\n': out += multiline ? "\n" : "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
+      case '"':
+        out += "\\\"";
+        break;  // always: """ must not close the string early
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += multiline ? "\n" : "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
       default:
         if (c < 0x20 || c == 0x7f) {
           char escape[8];
@@ -69,8 +83,8 @@ std::string run_record_toml(const RunInfo& info, const RunSummary& summary) {
   return out;
 }
 
-std::filesystem::path write_run_record(const std::filesystem::path& output_dir,
-                                       const RunInfo& info, const RunSummary& summary) {
+std::filesystem::path write_run_record(const std::filesystem::path& output_dir, const RunInfo& info,
+                                       const RunSummary& summary) {
   ensure_directory(output_dir);
   const std::filesystem::path path = output_dir / "run.toml";
   write_text_atomically(path, run_record_toml(info, summary));

@@ -16,7 +16,7 @@ struct RunSummary {
   long particles = 0;                // particle count
   double wall_time = 0;              // s, from start to the end of the last step
   double particle_steps_per_second = 0;
-  long neighbour_builds = 0;         // in this session (docs/solver.md, the skin)
+  long neighbour_builds = 0;          // in this session (docs/solver.md, the skin)
   std::vector<std::string> warnings;  // in the order they were raised
   std::string end_time = iso8601_utc_now();
 };
@@ -26,8 +26,8 @@ std::string run_record_toml(const RunInfo& info, const RunSummary& summary);
 
 // Writes output_dir/run.toml atomically (creating output_dir if missing); returns its path.
 // Throws std::runtime_error naming the path on failure.
-std::filesystem::path write_run_record(const std::filesystem::path& output_dir,
-                                       const RunInfo& info, const RunSummary& summary);
+std::filesystem::path write_run_record(const std::filesystem::path& output_dir, const RunInfo& info,
+                                       const RunSummary& summary);
 
 // `text` as a TOML basic string, quotes included. With multiline, a """-delimited string that
 // keeps newlines literal (readable scene text); otherwise a one-line "..." string.

@@ -22,8 +22,9 @@ constexpr VectorRule vector_rules[] = {
 };
 // Fields the solver computes for every particle but that mean different things for fluid and
 // for solid particles: the wall particles' density and pressure (a dynamic boundary's, or the
-// pressure extrapolated from the fluid, docs/walls.md) would set the colour range of the fluid's. Each is written twice, NaN where the other kind is: ParaView
-// leaves NaN out of a data range and draws it in its NaN colour.
+// pressure extrapolated from the fluid, docs/walls.md) would set the colour range of the fluid's.
+// Each is written twice, NaN where the other kind is: ParaView leaves NaN out of a data range and
+// draws it in its NaN colour.
 constexpr const char* split_by_kind[] = {"rho", "p"};
 constexpr const char* solid_prefix = "solid_";
 
@@ -40,8 +41,11 @@ std::vector<SnapshotDataset> snapshot_layout(
       throw std::logic_error(std::string("snapshot layout: the state has no field '") + needed +
                              "'");
   std::vector<SnapshotDataset> layout;
-  layout.push_back({snapshot_geometry_name, std::string("/") + snapshot_geometry_name,
-                    SnapshotValues::vector, {"x", "y"}, false});
+  layout.push_back({snapshot_geometry_name,
+                    std::string("/") + snapshot_geometry_name,
+                    SnapshotValues::vector,
+                    {"x", "y"},
+                    false});
   for (const auto& field : fields) {
     // Not a structured binding: C++17 lambdas cannot capture those (clang refuses).
     const std::string& name = field.first;
@@ -51,8 +55,11 @@ std::vector<SnapshotDataset> snapshot_layout(
                                    [&](const VectorRule& r) { return name == r.x || name == r.y; });
     if (rule != std::end(vector_rules) && has(fields, rule->x) && has(fields, rule->y)) {
       if (name == rule->x)
-        layout.push_back({rule->name, std::string("/fields/") + rule->name,
-                          SnapshotValues::vector, {rule->x, rule->y}, false});
+        layout.push_back({rule->name,
+                          std::string("/fields/") + rule->name,
+                          SnapshotValues::vector,
+                          {rule->x, rule->y},
+                          false});
       continue;
     }
     const bool split = !integer && std::find(std::begin(split_by_kind), std::end(split_by_kind),

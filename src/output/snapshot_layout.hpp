@@ -18,8 +18,8 @@ enum class SnapshotValues {
 };
 
 struct SnapshotDataset {
-  std::string name;                  // array name shown in ParaView, e.g. "velocity"
-  std::string path;                  // dataset in the HDF5 file, e.g. "/fields/velocity"
+  std::string name;  // array name shown in ParaView, e.g. "velocity"
+  std::string path;  // dataset in the HDF5 file, e.g. "/fields/velocity"
   SnapshotValues values = SnapshotValues::scalar;
   std::vector<std::string> sources;  // the state fields it is made of, e.g. {"vx", "vy"}
   bool integer = false;              // int32 (otherwise float64)

@@ -87,8 +87,10 @@ std::vector<char> snapshot_image(const fs::path& path,
       throw std::runtime_error("field '" + std::string(name) + "' has " +
                                std::to_string(view.extent(0)) + " entries, expected " +
                                std::to_string(n) + " (as x)");
-    if constexpr (std::is_integral_v<T>) by_name[name].integer = view.data();
-    else by_name[name].real = view.data();
+    if constexpr (std::is_integral_v<T>)
+      by_name[name].integer = view.data();
+    else
+      by_name[name].real = view.data();
   });
   const std::vector<SnapshotDataset>& layout = particle_snapshot_layout();
   // Size the in-memory file so it needs one allocation: datasets, vertices, text.

@@ -11,8 +11,8 @@
 namespace capsph {
 
 std::vector<std::string> TimeSeriesWriter::standard_columns() {
-  return {"time",       "step",       "dt", "kinetic_energy", "momentum_x",
-          "momentum_y", "max_density_deviation"};
+  return {
+      "time", "step", "dt", "kinetic_energy", "momentum_x", "momentum_y", "max_density_deviation"};
 }
 
 TimeSeriesWriter::TimeSeriesWriter(std::filesystem::path output_dir, RunInfo info,
@@ -26,9 +26,9 @@ TimeSeriesWriter::TimeSeriesWriter(std::filesystem::path output_dir, RunInfo inf
     if (!seen.insert(c).second)
       throw std::invalid_argument("time series: duplicate column '" + c + "'");
   }
-  header_ = "# capsph time series, format in docs/output_format.md\n" + run_info_comment_block(info);
-  for (std::size_t i = 0; i < columns_.size(); ++i)
-    header_ += (i ? "," : "") + columns_[i];
+  header_ =
+      "# capsph time series, format in docs/output_format.md\n" + run_info_comment_block(info);
+  for (std::size_t i = 0; i < columns_.size(); ++i) header_ += (i ? "," : "") + columns_[i];
   header_ += '\n';
   ensure_directory(output_dir_);
   flush();

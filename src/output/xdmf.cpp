@@ -11,15 +11,32 @@ std::string xml_escape(const std::string& text) {
   for (char ch : text) {
     const unsigned char c = static_cast<unsigned char>(ch);
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      case '\n': out += "&#10;"; break;
-      case '\r': out += "&#13;"; break;
-      case '\t': out += "&#9;"; break;
-      default: out += (c < 0x20) ? '?' : ch;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
+      case '\t':
+        out += "&#9;";
+        break;
+      default:
+        out += (c < 0x20) ? '?' : ch;
     }
   }
   return out;
@@ -45,8 +62,10 @@ void append_field_data(std::string& out, const std::string& name, const char* nu
                        int precision, const std::string& value) {
   out += "        <Attribute Name=\"" + xml_escape(name) +
          "\" AttributeType=\"Scalar\" Center=\"Grid\">\n"
-         "          <DataItem Dimensions=\"1\" NumberType=\"" + number_type + "\" Precision=\"" +
-         std::to_string(precision) + "\" Format=\"XML\">" + value + "</DataItem>\n"
+         "          <DataItem Dimensions=\"1\" NumberType=\"" +
+         number_type + "\" Precision=\"" + std::to_string(precision) + "\" Format=\"XML\">" +
+         value +
+         "</DataItem>\n"
          "        </Attribute>\n";
 }
 

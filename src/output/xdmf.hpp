@@ -14,10 +14,10 @@
 namespace capsph {
 
 struct XdmfField {
-  std::string name;     // attribute name shown in ParaView
-  std::string dataset;  // path inside the HDF5 file, e.g. "/fields/rho"
-  bool integer = false; // int32 (otherwise float64)
-  int components = 1;   // 1: a scalar (N); 3: a vector (N, 3)
+  std::string name;      // attribute name shown in ParaView
+  std::string dataset;   // path inside the HDF5 file, e.g. "/fields/rho"
+  bool integer = false;  // int32 (otherwise float64)
+  int components = 1;    // 1: a scalar (N); 3: a vector (N, 3)
 };
 
 struct XdmfSnapshot {

@@ -78,8 +78,7 @@ class CsfTerm final : public TermOnEveryBackend<CsfTerm> {
   // docs/csf.md) with the lightest liquid.
   TermTimeStepLimit time_step_limit(const Scene& scene) const override {
     Real rho = 0;
-    for (const Material& m : scene.materials)
-      rho = rho > 0 ? std::fmin(rho, m.density) : m.density;
+    for (const Material& m : scene.materials) rho = rho > 0 ? std::fmin(rho, m.density) : m.density;
     const Real h = scene.smoothing_length();
     return {0.25 * std::sqrt(rho * h * h * h / (2 * M_PI * sigma_)),
             "capillary wave of [" + table() + "] (0.25 sqrt(rho h^3/(2 pi sigma)))"};
@@ -100,25 +99,27 @@ class CsfTerm final : public TermOnEveryBackend<CsfTerm> {
 
 }  // namespace
 
-std::shared_ptr<const PhysicsTerm> read_csf_term(const detail::Table& top,
-                                                 const std::string& table, const Scene& scene);
+std::shared_ptr<const PhysicsTerm> read_csf_term(const detail::Table& top, const std::string& table,
+                                                 const Scene& scene);
 
-std::shared_ptr<const PhysicsTerm> read_csf_term(const detail::Table& top,
-                                                 const std::string& table, const Scene& scene) {
+std::shared_ptr<const PhysicsTerm> read_csf_term(const detail::Table& top, const std::string& table,
+                                                 const Scene& scene) {
   const detail::Table t =
       top.table(table, "[" + table + "]", {"surface_tension", "normal_threshold"});
   if (!t.present()) return nullptr;
   const Real sigma = t.real("surface_tension", detail::Range::positive(), "N/m");
-  const Real threshold = t.real("normal_threshold", detail::Range::half_open(0, 0.5), "",
-                                default_normal_threshold);
+  const Real threshold =
+      t.real("normal_threshold", detail::Range::half_open(0, 0.5), "", default_normal_threshold);
   if (scene.kernel != SmoothingKernelKind::gaussian)
     t.fail_here("[" + table + "] needs discretisation.kernel = \"gaussian\" (the scene has \"" +
                 smoothing_kernel_name(scene.kernel) +
                 "\"): its curvature is carried to the edge along the Gaussian's surface profile "
                 "(docs/csf.md)");
   if (scene.pair_force.shape != PairForceShape::none)
-    t.fail_here("[" + table + "] is an alternative to the pair force, and the scene has both "
-                "([pair_force] at line " + std::to_string(scene.pair_force.where.line) +
+    t.fail_here("[" + table +
+                "] is an alternative to the pair force, and the scene has both "
+                "([pair_force] at line " +
+                std::to_string(scene.pair_force.where.line) +
                 "): the surface tension would be counted twice; remove one");
   // The colour field does not see solids, so the contact angle at a wall would be whatever the
   // truncated colour gives (docs/csf.md): refused rather than run uncontrolled.

@@ -32,7 +32,8 @@ struct LatticeSite {
   int source = 0;  // block index, or blocks.size() + wall index
   Real area = 0;   // rest area the particle stands for (m^2 per unit depth; 0: L0^2)
   // Solids under a surface: the depth below it and the unit normal out of the solid at the
-  // nearest surface point (depth 0: none; the Morris no-slip extrapolation, kernels/forces/viscosity_policies.hpp).
+  // nearest surface point (depth 0: none; the Morris no-slip extrapolation,
+  // kernels/forces/viscosity_policies.hpp).
   Real nx = 0, ny = 0, depth = 0;
   int part = -1;  // the circle of a circles block it belongs to (index into Block::circles)
 };

@@ -5,7 +5,8 @@
 // terms its tables asked for (Scene::terms); the registry (scene/term_registry.cpp) names them.
 //
 // The interface is host-side only: its virtual calls run once per run (set-up), never inside a
-// kernel; a term's stages are ordinary ForceStages over plain Views (kernels/forces/force_stage.hpp).
+// kernel; a term's stages are ordinary ForceStages over plain Views
+// (kernels/forces/force_stage.hpp).
 #include "core/execution_spaces.hpp"
 #include "scene/scene.hpp"
 #include "forces/force_stage.hpp"
@@ -59,9 +60,9 @@ template <class Term>
 class TermOnEveryBackend : public PhysicsTerm {
  public:
   using PhysicsTerm::PhysicsTerm;
-#define CAPSPH_TERM_FORWARD_STAGES(Space)                                                 \
-  void append_stages(TermStages<Space>& stages, const Scene& scene) const override {      \
-    static_cast<const Term&>(*this).template append<Space>(stages, scene);                 \
+#define CAPSPH_TERM_FORWARD_STAGES(Space)                                            \
+  void append_stages(TermStages<Space>& stages, const Scene& scene) const override { \
+    static_cast<const Term&>(*this).template append<Space>(stages, scene);           \
   }
   CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_TERM_FORWARD_STAGES)
 #undef CAPSPH_TERM_FORWARD_STAGES

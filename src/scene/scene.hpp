@@ -29,10 +29,10 @@ struct SourceLocation {
 
 struct Material {
   std::string name;
-  Real density = 1000;      // rest density rho0 (kg/m^3)
-  Real viscosity = 0;       // dynamic viscosity mu (Pa s), used by the Morris laminar term
-  Real sound_speed = 0;     // numerical sound speed c (m/s) of the Tait EOS
-  Real eos_exponent = 7;    // Tait gamma
+  Real density = 1000;           // rest density rho0 (kg/m^3)
+  Real viscosity = 0;            // dynamic viscosity mu (Pa s), used by the Morris laminar term
+  Real sound_speed = 0;          // numerical sound speed c (m/s) of the Tait EOS
+  Real eos_exponent = 7;         // Tait gamma
   Real background_pressure = 0;  // added to the EOS pressure (Pa)
 };
 
@@ -53,18 +53,18 @@ struct Block {
   std::string name;
   BlockShape shape = BlockShape::rectangle;
   ParticleKind kind = ParticleKind::fluid;
-  int material = 0;          // index into Scene::materials
-  Vec2 min{0, 0}, max{0, 0};  // rectangle corners (m)
-  Vec2 center{0, 0};          // disc centre (m)
-  Real radius = 0;            // disc radius (m)
-  std::vector<Vec2> vertices;   // polygon, counter-clockwise (m)
+  int material = 0;                  // index into Scene::materials
+  Vec2 min{0, 0}, max{0, 0};         // rectangle corners (m)
+  Vec2 center{0, 0};                 // disc centre (m)
+  Real radius = 0;                   // disc radius (m)
+  std::vector<Vec2> vertices;        // polygon, counter-clockwise (m)
   std::vector<CircleShape> circles;  // the circles of a "circles" block (m)
-  std::string circles_file;     // the CSV file they came from, as the scene names it ("": inline)
+  std::string circles_file;  // the CSV file they came from, as the scene names it ("": inline)
   BlockFill fill = BlockFill::lattice;
-  int layers = 0;               // conforming fill: the outer layers only (0: all)
-  bool around_solids = false;   // fluid: leave out sites within L0 of a solid particle
-  Vec2 velocity{0, 0};        // initial velocity (m/s)
-  int group = -1;             // motion group (solids only; -1: fixed)
+  int layers = 0;              // conforming fill: the outer layers only (0: all)
+  bool around_solids = false;  // fluid: leave out sites within L0 of a solid particle
+  Vec2 velocity{0, 0};         // initial velocity (m/s)
+  int group = -1;              // motion group (solids only; -1: fixed)
   SourceLocation where;
 };
 
@@ -102,7 +102,7 @@ enum class PairForceShape { none, cosine, spline };
 struct ContactAngleStrength {
   int liquid = 0, solid = 0;  // materials a and b of the entry
   Real degrees = 0;
-  std::string calibration;    // the calibration file (a relative one resolved against the scene's)
+  std::string calibration;  // the calibration file (a relative one resolved against the scene's)
   // The two keys, for messages as the reader gives them: file, line, dotted key, and the
   // `--set` override that gave the value ("": the scene file).
   SourceLocation angle_where, calibration_where;
@@ -186,7 +186,7 @@ struct LiquidRegionProbe {
 // follows (docs/walls.md).
 struct VelocityProfileProbe {
   std::string name;
-  int across = 0;               // 0: faces at x = const (velocity along y), 1: faces at y = const
+  int across = 0;                 // 0: faces at x = const (velocity along y), 1: faces at y = const
   Real face_lo = 0, face_hi = 0;  // the two wall faces (m)
   Real band_lo = 0, band_hi = 0;  // the stretch of channel sampled, along it (m)
   SourceLocation where;
@@ -197,44 +197,44 @@ inline constexpr Real default_skin_over_spacing = 0.25;
 
 struct Scene {
   // Provenance
-  std::string file;         // path of the scene file
-  std::string text;         // its full text (recorded in every output)
+  std::string file;  // path of the scene file
+  std::string text;  // its full text (recorded in every output)
   std::string name;
   std::vector<std::string> overrides;  // --set key=value, in order
 
   // Domain and discretisation
   Box domain;
   bool periodic_x = false, periodic_y = false;
-  Real spacing = 0;             // lattice spacing L0 (m)
-  Real h_over_spacing = 1.3;    // h / L0
-  Real skin_over_spacing = 0;   // neighbour-list skin / L0 (0: rebuilt every step)
+  Real spacing = 0;            // lattice spacing L0 (m)
+  Real h_over_spacing = 1.3;   // h / L0
+  Real skin_over_spacing = 0;  // neighbour-list skin / L0 (0: rebuilt every step)
   SmoothingKernelKind kernel = SmoothingKernelKind::gaussian;
   Precision precision = Precision::double_;  // arithmetic of the pair sums and the state
 
   // Time
-  Real end_time = 0;            // s
-  Real dt = 0;                  // fixed step (s); 0 = chosen every step from the limits
-  Real dt_safety = 1;           // multiplies every time-step limit
-  long max_steps = -1;          // stop after this many steps (-1: no limit)
+  Real end_time = 0;    // s
+  Real dt = 0;          // fixed step (s); 0 = chosen every step from the limits
+  Real dt_safety = 1;   // multiplies every time-step limit
+  long max_steps = -1;  // stop after this many steps (-1: no limit)
   // Relaxation phase: for t < relax_time fluid velocities are damped, dv/dt = -relax_damping v,
   // to bring a scene to rest before anything moves (the tube of docs/method.md section 6).
-  Real relax_time = 0;          // s
-  Real relax_damping = 0;       // 1/s
+  Real relax_time = 0;     // s
+  Real relax_damping = 0;  // 1/s
 
   // Body force (gravity) per unit mass (m/s^2)
   Vec2 gravity{0, 0};
 
   // Physics switches
-  Real artificial_alpha = 0;    // Monaghan artificial viscosity (0 and 0: off)
+  Real artificial_alpha = 0;  // Monaghan artificial viscosity (0 and 0: off)
   Real artificial_beta = 0;
-  bool laminar_viscosity = false;  // Morris (1997) term with the materials' mu
+  bool laminar_viscosity = false;        // Morris (1997) term with the materials' mu
   bool density_from_fluid_only = false;  // summation over fluid neighbours only
   bool clamp_negative_pressure = true;   // free surfaces: a deficient summation density gives
                                          // no tension (P >= background), see docs/method.md
 
   // Output
-  Real snapshot_interval = 0;   // s between particle snapshots (0: first and last only)
-  Real series_interval = 0;     // s between time-series rows (0: every step)
+  Real snapshot_interval = 0;    // s between particle snapshots (0: first and last only)
+  Real series_interval = 0;      // s between time-series rows (0: every step)
   Real checkpoint_interval = 0;  // s of simulated time between checkpoints (0: at the end only)
 
   std::vector<Material> materials;

@@ -4,9 +4,12 @@ namespace capsph::detail {
 
 const char* wall_model_name(WallModel model) {
   switch (model) {
-    case WallModel::dynamic: return "dynamic";
-    case WallModel::extrapolated: return "extrapolated";
-    case WallModel::repulsive: return "repulsive";
+    case WallModel::dynamic:
+      return "dynamic";
+    case WallModel::extrapolated:
+      return "extrapolated";
+    case WallModel::repulsive:
+      return "repulsive";
   }
   return "?";
 }
@@ -36,18 +39,21 @@ void read_boundary(const Table& top, Scene& scene) {
   const bool summation_given = physics.has("density_summation");
   if (repulsive) {
     if (!scene.repulsive_wall.enabled)
-      t.fail("model", "the repulsive wall model needs [repulsive_wall] (its force is then the "
-                      "only one that keeps the fluid out of the solids)");
+      t.fail("model",
+             "the repulsive wall model needs [repulsive_wall] (its force is then the "
+             "only one that keeps the fluid out of the solids)");
     if (w.viscous == WallViscous::no_slip)
-      t.fail("viscous", "the repulsive wall model takes the solids out of the viscous sums, so "
-                        "its walls are free_slip; use model = \"dynamic\" or \"extrapolated\" for "
-                        "no_slip walls");
+      t.fail("viscous",
+             "the repulsive wall model takes the solids out of the viscous sums, so "
+             "its walls are free_slip; use model = \"dynamic\" or \"extrapolated\" for "
+             "no_slip walls");
     if (summation_given && !scene.density_from_fluid_only)
       physics.fail("density_summation",
-                   "the repulsive wall model (" + std::string(t.has("model") ? "[boundary]" :
-                   "implied by [repulsive_wall]") + ") leaves solids out of the density sums: "
-                   "give \"fluid_only\" or no density_summation, or choose [boundary] model = "
-                   "\"dynamic\" or \"extrapolated\"");
+                   "the repulsive wall model (" +
+                       std::string(t.has("model") ? "[boundary]" : "implied by [repulsive_wall]") +
+                       ") leaves solids out of the density sums: "
+                       "give \"fluid_only\" or no density_summation, or choose [boundary] model = "
+                       "\"dynamic\" or \"extrapolated\"");
     scene.density_from_fluid_only = true;
   }
   if (w.model == WallModel::extrapolated) {

@@ -16,8 +16,8 @@ int material_named(const Table& t, const std::string& key, const Scene& scene) {
     if (scene.materials[i].name == name) return static_cast<int>(i);
     names.push_back(scene.materials[i].name);
   }
-  t.fail(key, "unknown material '" + name + "'; the [[material]] tables define " +
-                  quoted_list(names));
+  t.fail(key,
+         "unknown material '" + name + "'; the [[material]] tables define " + quoted_list(names));
 }
 
 void read_pair_force(const Table& top, Scene& scene) {
@@ -49,8 +49,9 @@ void read_pair_force(const Table& top, Scene& scene) {
   const auto entries = t.tables("strength", "[[pair_force.strength]]",
                                 {"a", "b", "s", "surface_tension", "contact_angle", "calibration"});
   if (entries.empty())
-    t.fail("strength", "expected at least one entry {a = \"material\", b = \"material\", s = "
-                       "strength (N/m)}");
+    t.fail("strength",
+           "expected at least one entry {a = \"material\", b = \"material\", s = "
+           "strength (N/m)}");
   std::vector<std::size_t> by_angle;  // resolved after the loop: s_aa may come later
   for (std::size_t k = 0; k < entries.size(); ++k) {
     const Table& e = entries[k];
@@ -65,19 +66,22 @@ void read_pair_force(const Table& top, Scene& scene) {
       if (e.has("s") || e.has("surface_tension"))
         e.fail("contact_angle", "give one of s, surface_tension and contact_angle, not several");
       if (a == b)
-        e.fail("contact_angle", "a contact angle sets the strength between a liquid (a) and a "
-                                "solid (b); give s or surface_tension for a material with itself");
+        e.fail("contact_angle",
+               "a contact angle sets the strength between a liquid (a) and a "
+               "solid (b); give s or surface_tension for a material with itself");
       if (!e.has("calibration"))
-        e.fail("contact_angle", "expected calibration = \"FILE\" (written by capsph calibrate "
-                                "--contact-angle) next to contact_angle");
+        e.fail("contact_angle",
+               "expected calibration = \"FILE\" (written by capsph calibrate "
+               "--contact-angle) next to contact_angle");
       by_angle.push_back(k);
     } else if (e.has("calibration")) {
       e.fail("calibration", "only with contact_angle = DEGREES");
     } else if (e.has("surface_tension")) {
       if (e.has("s")) e.fail("s", "give either s (N/m) or surface_tension (N/m), not both");
       if (a != b)
-        e.fail("surface_tension", "a surface tension sets a liquid's strength with itself; "
-                                  "give s for a pair of different materials");
+        e.fail("surface_tension",
+               "a surface tension sets a liquid's strength with itself; "
+               "give s for a pair of different materials");
       const Real sigma = e.real("surface_tension", Range::positive(), "N/m");
       strength = strength_for_surface_tension(sigma, pf, scene.spacing, pf.calibration_ratio);
     } else {
@@ -107,16 +111,16 @@ void read_pair_force(const Table& top, Scene& scene) {
     angle.calibration = file.string();
     angle.angle_where = locate(e.context(), e.find("contact_angle"), e.key_path("contact_angle"),
                                &angle.angle_override);
-    angle.calibration_where = locate(e.context(), e.find("calibration"),
-                                     e.key_path("calibration"), &angle.calibration_override);
+    angle.calibration_where = locate(e.context(), e.find("calibration"), e.key_path("calibration"),
+                                     &angle.calibration_override);
     pf.uncalibrated.push_back(angle);
     const std::size_t ab = static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b);
     const std::size_t ba = static_cast<std::size_t>(b) * n + static_cast<std::size_t>(a);
     pf.strength[ab] = pf.strength[ba] = std::numeric_limits<Real>::quiet_NaN();
   }
   if (pf.range > scene.domain.xmax - scene.domain.xmin)
-    t.fail("range", "the pair-force range " + format_real(pf.range) +
-                        " m is larger than the domain");
+    t.fail("range",
+           "the pair-force range " + format_real(pf.range) + " m is larger than the domain");
 }
 
 void read_repulsive_wall(const Table& top, Scene& scene) {

@@ -85,8 +85,8 @@ void describe_shape(std::ostream& o, const Block& b) {
       if (!b.circles_file.empty()) o << comment("circles read from " + b.circles_file);
       o << "circles = [  # [x, y, r] in m\n";
       for (const CircleShape& c : b.circles)
-        o << "  [" << number(c.center[0]) << ", " << number(c.center[1]) << ", "
-          << number(c.radius) << "],\n";
+        o << "  [" << number(c.center[0]) << ", " << number(c.center[1]) << ", " << number(c.radius)
+          << "],\n";
       o << "]\n";
       break;
   }
@@ -232,8 +232,8 @@ std::string describe_scene(const Scene& s) {
       << "spacing_ratio = " << number(s.repulsive_wall.spacing_ratio) << "\n";
   if (s.interfacial.enabled)
     o << "\n[interfacial_viscosity]\n"
-      << "form = "
-      << quoted(s.interfacial.form == InterfacialForm::smooth ? "smooth" : "per_pair") << "\n"
+      << "form = " << quoted(s.interfacial.form == InterfacialForm::smooth ? "smooth" : "per_pair")
+      << "\n"
       << "eta = " << number(s.interfacial.eta) << "  # Pa s\n"
       << "cutoff = " << number(s.interfacial.cutoff) << "  # m\n";
   for (const auto& term : s.terms) o << "\n[" << term->table() << "]\n" << term->describe();
@@ -244,8 +244,8 @@ std::string describe_scene(const Scene& s) {
       << "min = " << vec(p.min) << "  # m\n"
       << "max = " << vec(p.max) << "  # m\n";
     if (p.front_axis >= 0)
-      o << "front = " << quoted(std::string(p.front_sign > 0 ? "+" : "-") +
-                                (p.front_axis == 0 ? "x" : "y"))
+      o << "front = "
+        << quoted(std::string(p.front_sign > 0 ? "+" : "-") + (p.front_axis == 0 ? "x" : "y"))
         << "\n";
   }
 

@@ -26,8 +26,10 @@ Vec2 unit_vector(const Table& t, const std::string& key) {
 std::string probe_name(const Table& t, std::set<std::string>& names, const char* family) {
   const std::string name = t.string("name");
   if (!column_safe(name))
-    t.fail("name", "expected letters, digits and '_' only (the name is part of the time "
-                   "series' column names), got '" + name + "'");
+    t.fail("name",
+           "expected letters, digits and '_' only (the name is part of the time "
+           "series' column names), got '" +
+               name + "'");
   if (!names.insert(name).second)
     t.fail("name", std::string("another ") + family + " probe is already named '" + name + "'");
   return name;
@@ -47,12 +49,13 @@ void read_contact_angle_probes(const Table& top, Scene& scene) {
     p.wall_point = t.vec2("wall_point", "m");
     p.wall_normal = unit_vector(t, "wall_normal");
     p.liquid_direction = unit_vector(t, "liquid_direction");
-    const Real along = p.wall_normal[0] * p.liquid_direction[0] +
-                       p.wall_normal[1] * p.liquid_direction[1];
+    const Real along =
+        p.wall_normal[0] * p.liquid_direction[0] + p.wall_normal[1] * p.liquid_direction[1];
     if (std::fabs(along) > 1e-6)
-      t.fail("liquid_direction", "expected a direction along the wall (perpendicular to "
-                                 "wall_normal), got one at cos = " + format_real(along) +
-                                 " to the normal");
+      t.fail("liquid_direction",
+             "expected a direction along the wall (perpendicular to "
+             "wall_normal), got one at cos = " +
+                 format_real(along) + " to the normal");
     // Default window [2h, 8h]: closer than 2h the missing neighbours beyond the wall bend the
     // level set (tests/analysis/test_contact_angle.cpp measures it).
     const Vec2 window = t.vec2("window", "m", Vec2{2 * h, 8 * h});
@@ -77,13 +80,12 @@ void read_liquid_region_probes(const Table& top, Scene& scene) {
     p.min = t.vec2("min", "m");
     p.max = t.vec2("max", "m");
     if (!(p.max[0] > p.min[0]) || !(p.max[1] > p.min[1]))
-      t.fail("max", "expected max > min in both x and y, got min [" + format_real(p.min[0]) +
-                        ", " + format_real(p.min[1]) + "] and max [" + format_real(p.max[0]) +
-                        ", " + format_real(p.max[1]) + "]");
+      t.fail("max", "expected max > min in both x and y, got min [" + format_real(p.min[0]) + ", " +
+                        format_real(p.min[1]) + "] and max [" + format_real(p.max[0]) + ", " +
+                        format_real(p.max[1]) + "]");
     for (const char* key : {"min", "max"}) {
       const Vec2& v = key[1] == 'i' ? p.min : p.max;
-      if (v[0] < d.xmin - tol || v[0] > d.xmax + tol || v[1] < d.ymin - tol ||
-          v[1] > d.ymax + tol)
+      if (v[0] < d.xmin - tol || v[0] > d.xmax + tol || v[1] < d.ymin - tol || v[1] > d.ymax + tol)
         t.fail(key, "the region must lie inside the domain [" + format_real(d.xmin) + ", " +
                         format_real(d.xmax) + "] x [" + format_real(d.ymin) + ", " +
                         format_real(d.ymax) + "]");

@@ -71,9 +71,9 @@ void read_domain(const Table& top, Scene& scene) {
 }
 
 void read_discretisation(const Table& top, Scene& scene) {
-  const Table t = top.table("discretisation", "[discretisation]",
-                            {"spacing", "h_over_spacing", "kernel", "precision", "reorder_every",
-                             "skin_over_spacing"});
+  const Table t = top.table(
+      "discretisation", "[discretisation]",
+      {"spacing", "h_over_spacing", "kernel", "precision", "reorder_every", "skin_over_spacing"});
   scene.spacing = t.real("spacing", Range::positive(), "m");
   scene.h_over_spacing = t.real("h_over_spacing", Range::closed(0.5, 4), "", 1.3);
   scene.skin_over_spacing =
@@ -82,10 +82,11 @@ void read_discretisation(const Table& top, Scene& scene) {
       t.choice("kernel", {"gaussian", "cubic_spline", "wendland_c2"}, "gaussian"));
   scene.precision = parse_precision(t.choice("precision", {"double", "mixed", "float"}, "double"));
   if (t.has("reorder_every"))
-    t.fail("reorder_every", "this key was removed: particles are put into cell order at every "
-                            "neighbour build, which the vectorised pair loops need; the builds "
-                            "are set by discretisation.skin_over_spacing (docs/solver.md); "
-                            "delete it");
+    t.fail("reorder_every",
+           "this key was removed: particles are put into cell order at every "
+           "neighbour build, which the vectorised pair loops need; the builds "
+           "are set by discretisation.skin_over_spacing (docs/solver.md); "
+           "delete it");
 }
 
 // The domain must hold a valid neighbour grid for the kernel's support (three cells along a
@@ -143,10 +144,9 @@ void read_time(const Table& top, Scene& scene) {
 }
 
 void read_physics(const Table& top, Scene& scene) {
-  const Table t =
-      top.table("physics", "[physics]",
-                {"gravity", "artificial_viscosity", "laminar_viscosity", "density_summation",
-                 "clamp_negative_pressure"});
+  const Table t = top.table("physics", "[physics]",
+                            {"gravity", "artificial_viscosity", "laminar_viscosity",
+                             "density_summation", "clamp_negative_pressure"});
   scene.gravity = t.vec2("gravity", "m/s^2", Vec2{0, 0});
   const Table av =
       t.table("artificial_viscosity", "[physics.artificial_viscosity]", {"alpha", "beta"});
@@ -217,10 +217,23 @@ Scene parse_scene(const std::string& text, const std::string& file,
   scene.overrides = overrides;
 
   // The built-in tables, then the self-owned terms' (scene/term_registry.hpp).
-  std::vector<std::string> tables{
-      "scene", "domain", "discretisation", "time", "physics", "output", "material", "block",
-      "wall", "motion", "boundary", "pair_force", "repulsive_wall", "interfacial_viscosity",
-      "contact_angle", "liquid_region", "velocity_profile"};
+  std::vector<std::string> tables{"scene",
+                                  "domain",
+                                  "discretisation",
+                                  "time",
+                                  "physics",
+                                  "output",
+                                  "material",
+                                  "block",
+                                  "wall",
+                                  "motion",
+                                  "boundary",
+                                  "pair_force",
+                                  "repulsive_wall",
+                                  "interfacial_viscosity",
+                                  "contact_angle",
+                                  "liquid_region",
+                                  "velocity_profile"};
   for (std::string& name : term_table_names()) tables.push_back(std::move(name));
   const Table top(ctx, &root, "", "the top level", tables);
   const Table info = top.table("scene", "[scene]", {"name"});

@@ -5,10 +5,9 @@
 namespace capsph {
 
 // Each entry X(name): the scene table [name], read by read_<name>_term.
-#define CAPSPH_SELF_OWNED_TERMS(X) \
-  X(csf)
+#define CAPSPH_SELF_OWNED_TERMS(X) X(csf)
 
-#define CAPSPH_DECLARE_TERM_READER(name)                                                    \
+#define CAPSPH_DECLARE_TERM_READER(name)                                                          \
   std::shared_ptr<const PhysicsTerm> read_##name##_term(const detail::Table&, const std::string&, \
                                                         const Scene&);
 CAPSPH_SELF_OWNED_TERMS(CAPSPH_DECLARE_TERM_READER)

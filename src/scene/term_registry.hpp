@@ -15,8 +15,8 @@ namespace capsph {
 // Runs after every built-in table is read (materials, objects, pair force, walls), so a term
 // can check the scene against itself. Throws SceneError (Table::fail) on bad input.
 using TermReader = std::shared_ptr<const PhysicsTerm> (*)(const detail::Table& top,
-                                                         const std::string& table,
-                                                         const Scene& scene);
+                                                          const std::string& table,
+                                                          const Scene& scene);
 
 struct RegisteredTerm {
   const char* table;

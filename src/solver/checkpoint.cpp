@@ -29,16 +29,23 @@ constexpr int format_version = 2;  // 2: the neighbour list's binned positions i
 // has in memory (doubles as float64, ints as int32, counters as int64), so nothing is rounded.
 template <class T>
 hid_t native_type() {
-  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
-  else if constexpr (std::is_same_v<T, int>) return H5T_NATIVE_INT;
-  else if constexpr (std::is_same_v<T, long long>) return H5T_NATIVE_LLONG;
-  else static_assert(sizeof(T) == 0, "no checkpoint type for this value type");
+  if constexpr (std::is_same_v<T, double>)
+    return H5T_NATIVE_DOUBLE;
+  else if constexpr (std::is_same_v<T, int>)
+    return H5T_NATIVE_INT;
+  else if constexpr (std::is_same_v<T, long long>)
+    return H5T_NATIVE_LLONG;
+  else
+    static_assert(sizeof(T) == 0, "no checkpoint type for this value type");
 }
 template <class T>
 hid_t stored_type() {
-  if constexpr (std::is_same_v<T, double>) return H5T_IEEE_F64LE;
-  else if constexpr (std::is_same_v<T, int>) return H5T_STD_I32LE;
-  else return H5T_STD_I64LE;
+  if constexpr (std::is_same_v<T, double>)
+    return H5T_IEEE_F64LE;
+  else if constexpr (std::is_same_v<T, int>)
+    return H5T_STD_I32LE;
+  else
+    return H5T_STD_I64LE;
 }
 
 // ---------------------------------------------------------------------------------- writing
@@ -97,8 +104,7 @@ void write_fields(hid_t file, const ParticleState<Kokkos::HostSpace>& state) {
   fields.close("closing group /fields");
 }
 
-std::vector<char> checkpoint_image(const fs::path& path, const Checkpoint& c,
-                                   const RunInfo& info) {
+std::vector<char> checkpoint_image(const fs::path& path, const Checkpoint& c, const RunInfo& info) {
   impl::Hdf5ErrorScope quiet;
   const std::size_t n = c.state.size();
   std::size_t estimate = std::size_t(1) << 16;
@@ -200,8 +206,7 @@ std::vector<hsize_t> shape_of(hid_t set, const std::string& name) {
 
 std::string shape_text(const std::vector<hsize_t>& shape) {
   std::string s = "(";
-  for (std::size_t k = 0; k < shape.size(); ++k)
-    s += (k ? ", " : "") + std::to_string(shape[k]);
+  for (std::size_t k = 0; k < shape.size(); ++k) s += (k ? ", " : "") + std::to_string(shape[k]);
   return s + ")";
 }
 
@@ -255,8 +260,7 @@ std::vector<T> read_vector(hid_t loc, const std::string& name) {
 
 // A fixed-length string, read in its own size (the writer NUL-terminates it).
 std::string read_string_from(hid_t object, bool attribute, const std::string& name) {
-  Hdf5Handle type(attribute ? H5Aget_type(object) : H5Dget_type(object),
-                  "type of '" + name + "'");
+  Hdf5Handle type(attribute ? H5Aget_type(object) : H5Dget_type(object), "type of '" + name + "'");
   if (H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) > 0)
     throw std::runtime_error("'" + name + "' is not a fixed-length string");
   const std::size_t size = H5Tget_size(type);
@@ -298,9 +302,8 @@ void read_fields(hid_t file, std::size_t n, ParticleState<Kokkos::HostSpace>& st
   Hdf5Handle fields = open_group(file, "fields");
   state = ParticleState<Kokkos::HostSpace>(n);
   const std::vector<hsize_t> shape{static_cast<hsize_t>(n)};
-  state.for_each_field([&](const char* name, auto& view) {
-    read_into(fields, name, 1, view.data(), &shape);
-  });
+  state.for_each_field(
+      [&](const char* name, auto& view) { read_into(fields, name, 1, view.data(), &shape); });
 }
 
 Checkpoint read_file(const fs::path& path) {
@@ -359,7 +362,8 @@ Checkpoint read_file(const fs::path& path) {
     if (steps.size() != times.size() || particles.size() != times.size())
       throw std::runtime_error("the snapshot lists differ in length");
     for (std::size_t k = 0; k < times.size(); ++k)
-      o.snapshots.push_back({times[k], static_cast<long>(steps[k]), static_cast<long>(particles[k])});
+      o.snapshots.push_back(
+          {times[k], static_cast<long>(steps[k]), static_cast<long>(particles[k])});
     o.series_columns = read_string_list(output, "series_columns");
     std::vector<hsize_t> shape;
     o.series_rows = read_array<double>(output, "series", 2, shape);

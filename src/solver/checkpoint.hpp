@@ -31,11 +31,12 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& output_dir);
 
 // The scene a checkpoint was written for.
 struct CheckpointScene {
-  std::string file;        // as given on the command line
-  std::string text;        // the scene file's text
+  std::string file;                    // as given on the command line
+  std::string text;                    // the scene file's text
   std::vector<std::string> overrides;  // --set key=value, in order
-  std::string parameters;  // describe_scene(): the resolved parameters, provenance comments included
-  std::string resolved;    // the same without provenance (file, overrides): what a restart compares
+  std::string
+      parameters;        // describe_scene(): the resolved parameters, provenance comments included
+  std::string resolved;  // the same without provenance (file, overrides): what a restart compares
 };
 CheckpointScene checkpoint_scene(const Scene& scene);
 

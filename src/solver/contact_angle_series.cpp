@@ -33,8 +33,8 @@ void ContactAngleSeries::append(const ParticleState<Kokkos::HostSpace>& state,
                              scene_.spacing);
     for (const auto& p : scene_.contact_angle_probes) {
       const WallLine wall{p.wall_point[0], p.wall_point[1], p.wall_normal[0], p.wall_normal[1]};
-      const ContactAngle a = measure_contact_angle(liquid, wall, p.liquid_direction,
-                                                   ContactLineWindow{p.near, p.far});
+      const ContactAngle a =
+          measure_contact_angle(liquid, wall, p.liquid_direction, ContactLineWindow{p.near, p.far});
       if (a.valid) {
         row.insert(row.end(), {a.degrees, a.contact_x, a.contact_y, double(a.points)});
       } else {

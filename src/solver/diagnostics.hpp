@@ -7,11 +7,11 @@
 namespace capsph {
 
 struct FluidDiagnostics {
-  Real kinetic_energy = 0;          // sum 1/2 m |v|^2 (J/m)
+  Real kinetic_energy = 0;              // sum 1/2 m |v|^2 (J/m)
   Real momentum_x = 0, momentum_y = 0;  // sum m v (kg m/s per m)
-  Real momentum_scale = 0;          // sum m |v|, the scale for relative momentum errors
-  Real max_density_deviation = 0;   // max |rho/rho0 - 1|
-  Real max_speed = 0;               // max |v| (m/s)
+  Real momentum_scale = 0;              // sum m |v|, the scale for relative momentum errors
+  Real max_density_deviation = 0;       // max |rho/rho0 - 1|
+  Real max_speed = 0;                   // max |v| (m/s)
   Real mass = 0;
 };
 

@@ -24,12 +24,12 @@ std::unique_ptr<ForceStage<ExecSpace>> make_momentum_stage(const ForceParameters
   using Morris = MorrisWallViscosity<typename ExecSpace::memory_space>;
   const Morris morris{prm.h, {}, {}, {}};  // the wall data bound at each evaluation
   auto make = [&](auto fluid, auto wall) -> std::unique_ptr<ForceStage<ExecSpace>> {
-    return std::make_unique<
-        MomentumStage<ExecSpace, Kernel, decltype(fluid), decltype(wall), S>>(
+    return std::make_unique<MomentumStage<ExecSpace, Kernel, decltype(fluid), decltype(wall), S>>(
         kernel, fluid, wall, prm.gravity_x, prm.gravity_y, prm.solids_in_sums);
   };
   if (artificial && prm.laminar) {
-    if (no_slip) return make(ArtificialAnd<LaminarViscosity>{av, lv}, ArtificialAnd<Morris>{av, morris});
+    if (no_slip)
+      return make(ArtificialAnd<LaminarViscosity>{av, lv}, ArtificialAnd<Morris>{av, morris});
     return make(ArtificialAnd<LaminarViscosity>{av, lv}, av);
   }
   if (artificial) return make(av, av);
@@ -68,7 +68,8 @@ ForceStages<ExecSpace> make_force_stages_in(const ForceParameters& prm) {
                           prm.spline_attraction),
           prm.num_materials));
       break;
-    case PairForceShape::none: break;
+    case PairForceShape::none:
+      break;
   }
   if (prm.repulsive_wall)
     stages.push_back(
@@ -87,8 +88,10 @@ ForceStages<ExecSpace> make_force_stages_in(const ForceParameters& prm) {
 // (core/execution_spaces.hpp).
 #define CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Space, S) \
   template ForceStages<Space> make_force_stages_in<Space, S>(const ForceParameters&);
-#define CAPSPH_INSTANTIATE_FORCE_STAGES_double(Space) CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Space, double)
-#define CAPSPH_INSTANTIATE_FORCE_STAGES_float(Space) CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Space, float)
+#define CAPSPH_INSTANTIATE_FORCE_STAGES_double(Space) \
+  CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Space, double)
+#define CAPSPH_INSTANTIATE_FORCE_STAGES_float(Space) \
+  CAPSPH_INSTANTIATE_FORCE_STAGES_ON(Space, float)
 #define CAPSPH_INSTANTIATE_FORCE_STAGES(S) \
   CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_INSTANTIATE_FORCE_STAGES_##S)
 

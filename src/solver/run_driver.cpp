@@ -123,8 +123,8 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
     if (run.output.series_columns != series_columns(scene))
       throw CheckpointError("cannot restart from '" + checkpoint_file.string() +
                             "': its time series has other columns than this capsph writes");
-    log << "capsph: continuing from " << checkpoint_file.string() << " at step "
-        << run.solver.steps << ", t = " << run.solver.time << " s\n";
+    log << "capsph: continuing from " << checkpoint_file.string() << " at step " << run.solver.steps
+        << ", t = " << run.solver.time << " s\n";
   } else if (!options.start_from.empty()) {
     StartingPoint from = read_starting_point(options.start_from, scene);
     run.state = from.state;
@@ -163,7 +163,8 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
 
   const ContactAngleSeries angles(scene);
   const LiquidRegionSeries regions(scene);
-  Cadence snap{scene.snapshot_interval, done.next_snapshot}, row{scene.series_interval, done.next_row};
+  Cadence snap{scene.snapshot_interval, done.next_snapshot},
+      row{scene.series_interval, done.next_row};
   if (scene.snapshot_interval <= 0) snap.interval = 1e300;  // first and last only
   Cadence checkpoint{options.checkpoint_interval, done.next_checkpoint};
   // Writes the rows and snapshots that are due; `final` forces both for the current step.
@@ -176,9 +177,12 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
     const auto host = sim->host_state();
     if (want_row) {
       const auto d = fluid_diagnostics(host, scene.materials);
-      std::vector<double> values{sim->time(),    static_cast<double>(sim->steps()),
-                                 sim->dt(),      d.kinetic_energy,
-                                 d.momentum_x,   d.momentum_y,
+      std::vector<double> values{sim->time(),
+                                 static_cast<double>(sim->steps()),
+                                 sim->dt(),
+                                 d.kinetic_energy,
+                                 d.momentum_x,
+                                 d.momentum_y,
                                  d.max_density_deviation};
       angles.append(host, values);
       regions.append(host, values);

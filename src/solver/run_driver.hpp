@@ -18,7 +18,7 @@ struct RunOptions {
   std::string output_dir = "output";
   Backend backend = Backend::openmp;
   std::string command_line;
-  bool progress = true;         // progress line on the log stream
+  bool progress = true;          // progress line on the log stream
   bool log_is_terminal = false;  // redraw one line instead of appending lines
   // Simulated seconds between checkpoints (0: none on the way; one is always written at the end
   // and when the run is stopped).
@@ -43,9 +43,9 @@ enum class RunEnd {
 struct RunResult {
   RunSummary summary;
   RunEnd end = RunEnd::completed;
-  int signal = 0;                         // the stop signal when interrupted
-  std::filesystem::path checkpoint;       // the last checkpoint written (empty: none)
-  std::filesystem::path last_snapshot;    // the last snapshot written (empty: none)
+  int signal = 0;                       // the stop signal when interrupted
+  std::filesystem::path checkpoint;     // the last checkpoint written (empty: none)
+  std::filesystem::path last_snapshot;  // the last snapshot written (empty: none)
 };
 
 // Runs the scene. Neither divergence nor a stop request is an exception: the result says how the

@@ -151,8 +151,7 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
 }
 
 template <class ExecSpace>
-Simulation<ExecSpace>::Simulation(const Scene& scene,
-                                  const ParticleState<Kokkos::HostSpace>& state,
+Simulation<ExecSpace>::Simulation(const Scene& scene, const ParticleState<Kokkos::HostSpace>& state,
                                   const RestartPoint& point)
     : Simulation(scene, state, SetUpOnly{}) {
   if (!(point.dt > 0) || point.steps < 0)
@@ -163,7 +162,8 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   dt_ = point.dt;
   warned_fixed_dt_ = point.warned_fixed_dt;
   // The list the run had: binned where it binned them, in the stored order (no reorder).
-  const bool binned = point.binned_x.size() == state.size() && point.binned_y.size() == state.size();
+  const bool binned =
+      point.binned_x.size() == state.size() && point.binned_y.size() == state.size();
   build_neighbours(binned ? &point : nullptr);
   warnings_ = point.warnings;
   for (const std::string& w : warnings_)
@@ -191,8 +191,8 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   for (std::size_t k = 0; k < scene.materials.size(); ++k) {
     const Material& m = scene.materials[k];
     min_density = std::fmin(min_density, m.density);
-    mats(k) = make_material_params(m.density, m.sound_speed, m.eos_exponent,
-                                   m.background_pressure, m.viscosity, lattice_sum);
+    mats(k) = make_material_params(m.density, m.sound_speed, m.eos_exponent, m.background_pressure,
+                                   m.viscosity, lattice_sum);
     limit_inputs_.max_sound_speed = std::fmax(limit_inputs_.max_sound_speed, m.sound_speed);
     if (scene.laminar_viscosity)
       limit_inputs_.max_kinematic_viscosity =
@@ -212,7 +212,8 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   motions_ = Kokkos::View<PrescribedMotion*, memory_space>("capsph::motions", motions.extent(0));
   Kokkos::deep_copy(motions_, motions);
 
-  auto strength = Kokkos::View<Real*, Kokkos::HostSpace>("strength", mats.extent(0) * mats.extent(0));
+  auto strength =
+      Kokkos::View<Real*, Kokkos::HostSpace>("strength", mats.extent(0) * mats.extent(0));
   for (std::size_t k = 0; k < scene.pair_force.strength.size() && k < strength.extent(0); ++k)
     strength(k) = scene.pair_force.strength[k];
   pair_strength_ = Kokkos::View<Real*, memory_space>("capsph::pair_strength", strength.extent(0));
@@ -238,9 +239,9 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   const Real support = smoothing_support_factor(params_.kernel) * params_.h;
   skin_ = scene.skin_over_spacing * scene.spacing;
   cells_.set_skin(skin_);
-  grid_ = make_cell_grid(scene.domain, params_.max_cutoff() + skin_, scene.periodic_x,
-                         scene.periodic_y, support / columns_per_support,
-                         support / cells_per_support);
+  grid_ =
+      make_cell_grid(scene.domain, params_.max_cutoff() + skin_, scene.periodic_x, scene.periodic_y,
+                     support / columns_per_support, support / cells_per_support);
   stages_ = make_force_stages<ExecSpace>(params_);
   for (const auto& term : scene.terms) term->append_stages(stages_, scene);
   for (std::size_t i = 0; i < initial.size(); ++i)
@@ -280,9 +281,9 @@ void Simulation<ExecSpace>::report_outside(const CellListReport& report) const {
   std::ostringstream msg;
   msg << "step " << steps_ << ", t = " << time_ << " s: " << report.outside_count
       << " particle(s) left the domain [" << grid_.x0 << ", " << grid_.x0 + grid_.length_x
-      << "] x [" << grid_.y0 << ", " << grid_.y0 + grid_.length_y << "] m; first: id "
-      << host.id(i) << " at (" << host.x(i) << ", " << host.y(i) << ") with velocity ("
-      << host.vx(i) << ", " << host.vy(i) << ") m/s. Enlarge [domain] or check walls, the time "
+      << "] x [" << grid_.y0 << ", " << grid_.y0 + grid_.length_y << "] m; first: id " << host.id(i)
+      << " at (" << host.x(i) << ", " << host.y(i) << ") with velocity (" << host.vx(i) << ", "
+      << host.vy(i) << ") m/s. Enlarge [domain] or check walls, the time "
       << "step (" << dt_ << " s, limit " << limits_.smallest() << " s: " << limits_.binding()
       << ") and the sound speed.";
   throw DivergenceError(msg.str());
@@ -291,20 +292,24 @@ void Simulation<ExecSpace>::report_outside(const CellListReport& report) const {
 template <class ExecSpace>
 void Simulation<ExecSpace>::measure_max_acceleration() {
   Real max_a2 = 0;
-  Kokkos::parallel_reduce("capsph::max_acceleration",
-                          Kokkos::RangePolicy<ExecSpace>(0, state_.size()),
-                          MaxAcceleration<memory_space>{state_.ax, state_.ay, state_.kind},
-                          Kokkos::Max<Real>(max_a2));
+  Kokkos::parallel_reduce(
+      "capsph::max_acceleration", Kokkos::RangePolicy<ExecSpace>(0, state_.size()),
+      MaxAcceleration<memory_space>{state_.ax, state_.ay, state_.kind}, Kokkos::Max<Real>(max_a2));
   max_acceleration_ = std::sqrt(max_a2);
 }
 
 template <class ExecSpace>
 void Simulation<ExecSpace>::evaluate_forces() {
-  const StageContext<ExecSpace> ctx{state_,          cells_.view(Segment::fluid),
-                                    cells_.view(Segment::solid), n_fluid_,
-                                    materials_,      partners_,
-                                    pair_strength_,  motions_,
-                                    time_,           contacts_.fluid(),
+  const StageContext<ExecSpace> ctx{state_,
+                                    cells_.view(Segment::fluid),
+                                    cells_.view(Segment::solid),
+                                    n_fluid_,
+                                    materials_,
+                                    partners_,
+                                    pair_strength_,
+                                    motions_,
+                                    time_,
+                                    contacts_.fluid(),
                                     contacts_.solid()};
   for (const auto& stage : stages_) stage->run(ctx);
   measure_max_acceleration();
@@ -315,11 +320,10 @@ void Simulation<ExecSpace>::evaluate_forces() {
 template <class ExecSpace>
 void Simulation<ExecSpace>::check_compression() {
   Real compression = 0;
-  Kokkos::parallel_reduce("capsph::max_compression",
-                          Kokkos::RangePolicy<ExecSpace>(0, state_.size()),
-                          MaxCompression<memory_space>{state_.rho, state_.kind, state_.material,
-                                                       materials_},
-                          Kokkos::Max<Real>(compression));
+  Kokkos::parallel_reduce(
+      "capsph::max_compression", Kokkos::RangePolicy<ExecSpace>(0, state_.size()),
+      MaxCompression<memory_space>{state_.rho, state_.kind, state_.material, materials_},
+      Kokkos::Max<Real>(compression));
   if (!(compression > compression_warning)) return;
   std::ostringstream msg;
   msg << "step " << steps_ << ", t = " << time_ << " s: " << compression_warning_prefix
@@ -341,8 +345,8 @@ void Simulation<ExecSpace>::update_time_step() {
     dt_ = scene_.dt;
     if (dt_ > limit && !warned_fixed_dt_) {
       std::ostringstream msg;
-      msg << "fixed dt = " << dt_ << " s exceeds the " << limits_.binding() << " limit "
-          << limit << " s (first at step " << steps_ << ", t = " << time_ << " s)";
+      msg << "fixed dt = " << dt_ << " s exceeds the " << limits_.binding() << " limit " << limit
+          << " s (first at step " << steps_ << ", t = " << time_ << " s)";
       warnings_.push_back(msg.str());
       warned_fixed_dt_ = true;
     }
@@ -351,8 +355,8 @@ void Simulation<ExecSpace>::update_time_step() {
   dt_ = limit;
   if (!(dt_ > 0) || !std::isfinite(dt_)) {
     std::ostringstream msg;
-    msg << "step " << steps_ << ", t = " << time_ << " s: time step collapsed to " << dt_
-        << " s (" << limits_.binding() << ", max |a| = " << max_acceleration_ << " m/s^2)";
+    msg << "step " << steps_ << ", t = " << time_ << " s: time step collapsed to " << dt_ << " s ("
+        << limits_.binding() << ", max |a| = " << max_acceleration_ << " m/s^2)";
     throw DivergenceError(msg.str());
   }
 }
@@ -365,8 +369,18 @@ void Simulation<ExecSpace>::step() {
   const Real damping = relaxing ? std::exp(-0.5 * scene_.relax_damping * dt_) : 1;
   // Built over the current views each time: a reorder permutes (swaps) the field views.
   auto integrator = [&] {
-    return LF{state_.x,    state_.y,     state_.vx, state_.vy, state_.ax, state_.ay,
-              state_.kind, state_.group, motions_,  dt_,       time_,     damping,
+    return LF{state_.x,
+              state_.y,
+              state_.vx,
+              state_.vy,
+              state_.ax,
+              state_.ay,
+              state_.kind,
+              state_.group,
+              motions_,
+              dt_,
+              time_,
+              damping,
               scene_.precision == Precision::float_};
   };
   using KickPolicy = Kokkos::RangePolicy<ExecSpace, typename LF::Kick>;
@@ -417,8 +431,8 @@ void Simulation<ExecSpace>::diagnose_nonfinite() const {
                      !std::isfinite(h.vy(i)) || !std::isfinite(h.ax(i)) ||
                      !std::isfinite(h.ay(i)) || !std::isfinite(h.rho(i)) || !std::isfinite(h.p(i));
     if (!bad) continue;
-    msg << (shown ? "; " : " at particle ") << "id " << h.id(i) << " (" << h.x(i) << ", "
-        << h.y(i) << ") rho " << h.rho(i) << " p " << h.p(i);
+    msg << (shown ? "; " : " at particle ") << "id " << h.id(i) << " (" << h.x(i) << ", " << h.y(i)
+        << ") rho " << h.rho(i) << " p " << h.p(i);
     ++shown;
   }
   msg << ". Likely cause: dt = " << dt_ << " s against the " << limits_.binding() << " limit "

@@ -32,7 +32,7 @@ struct ForceParameters {
   bool laminar = false;
   bool fluid_only_density = false;
   bool clamp_negative_pressure = true;
-  bool solids_in_sums = true;  // false with the repulsive wall model
+  bool solids_in_sums = true;       // false with the repulsive wall model
   bool extrapolated_walls = false;  // solids' p and rho extrapolated from the fluid (docs/walls.md)
   Real solid_viscous_coupling = 1;  // 1: no-slip walls in the laminar term, 0: free slip
   Real gravity_x = 0, gravity_y = 0;
@@ -142,7 +142,7 @@ class Simulation {
   Kokkos::View<Real*, memory_space> pair_strength_;
   PartnerData<memory_space> partners_;
   std::vector<std::unique_ptr<ForceStage<ExecSpace>>> stages_;  // solver/force_stages.hpp
-  ContactLists<ExecSpace> contacts_;  // rebuilt with the cell list
+  ContactLists<ExecSpace> contacts_;                            // rebuilt with the cell list
   int n_fluid_ = 0;  // fluid particles, first in the state's (cell list's) order
   Real skin_ = 0;    // of the cell list (m)
   long builds_ = 0;

@@ -13,7 +13,8 @@ StartingPoint read_starting_point(const std::filesystem::path& path, const Scene
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw CheckpointError("cannot start from '" + path.string() + "': no checkpoint file '" +
-                          file.string() + "' (--start-from names a checkpoint.h5 or the output "
+                          file.string() +
+                          "' (--start-from names a checkpoint.h5 or the output "
                           "directory of a run that wrote one)");
   Checkpoint from = read_checkpoint(file);
   const auto built = build_particles(scene);
@@ -34,7 +35,7 @@ StartingPoint read_starting_point(const std::filesystem::path& path, const Scene
                           : from.state.material(i) != built.material(id) ? "material"
                           : from.state.group(i) != built.group(id)       ? "motion group"
                           : from.state.mass(i) != built.mass(id)         ? "mass"
-                                                                          : nullptr;
+                                                                         : nullptr;
     if (differs)
       throw CheckpointError(where + "particle " + std::to_string(id) + " has another " + differs +
                             " than scene '" + scene.file + "' gives it");

@@ -30,10 +30,10 @@ struct ParticleState {
   // Wall particles: unit normal of the wall surface (into the fluid) and the particle's depth
   // below it, for the Morris no-slip condition; zero for every other particle.
   RealView surface_nx, surface_ny, surface_depth;
-  IntView material; // index into the scene's material table
-  IntView kind;     // ParticleKind: fluid or prescribed solid
-  IntView group;    // motion group of a solid particle (-1: none)
-  IntView id;       // id given at creation, kept through every permutation
+  IntView material;  // index into the scene's material table
+  IntView kind;      // ParticleKind: fluid or prescribed solid
+  IntView group;     // motion group of a solid particle (-1: none)
+  IntView id;        // id given at creation, kept through every permutation
 
   template <class F>
   void for_each_field(F&& f) {

@@ -6,7 +6,8 @@
 
 namespace capsph {
 
-LeastSquaresLine fit_least_squares_line(const std::vector<double>& x, const std::vector<double>& y) {
+LeastSquaresLine fit_least_squares_line(const std::vector<double>& x,
+                                        const std::vector<double>& y) {
   LeastSquaresLine fit;
   const std::size_t n = x.size() < y.size() ? x.size() : y.size();
   fit.points = n;
@@ -40,7 +41,8 @@ LeastSquaresLine fit_least_squares_line(const std::vector<double>& x, const std:
   fit.slope = beta(1);
   fit.intercept = beta(0) - beta(1) * mean_x;
   fit.slope_error = std::sqrt(var_b);
-  fit.intercept_error = std::sqrt(var_c + mean_x * mean_x * var_b - 2 * mean_x * variance * inverse(0, 1));
+  fit.intercept_error =
+      std::sqrt(var_c + mean_x * mean_x * var_b - 2 * mean_x * variance * inverse(0, 1));
   fit.r_squared = tss > 0 ? 1 - rss / tss : 1;
   return fit;
 }

@@ -7,7 +7,7 @@
 namespace capsph {
 
 struct LeastSquaresLine {
-  bool valid = false;   // at least 2 points with distinct x
+  bool valid = false;  // at least 2 points with distinct x
   double intercept = 0, slope = 0;
   double intercept_error = 0, slope_error = 0;  // standard errors; 0 with only 2 points
   double r_squared = 0;                         // 1 - RSS/TSS (1 when y is constant and fitted)

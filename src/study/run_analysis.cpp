@@ -85,8 +85,8 @@ RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
   if (!run.rest && run.lattice_period > 0) {
     m.theta = periodic_window_statistics(s.time, s.theta, run.motion_stop, run.lattice_period,
                                          run.window_periods, tol);
-    m.theta_error = block_standard_error(s.time, s.theta, m.theta.begin, m.theta.end,
-                                         run.window_periods);
+    m.theta_error =
+        block_standard_error(s.time, s.theta, m.theta.begin, m.theta.end, run.window_periods);
   } else if (!run.rest) {
     m.theta = window_statistics(s.time, s.theta, run.motion_stop - w, run.motion_stop, tol);
     m.theta_error = block_standard_error(s.time, s.theta, m.theta.begin, m.theta.end);
@@ -94,9 +94,8 @@ RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
   if (!run.rest) {
     // The line speed over the second half of the constant-speed part of the motion.
     const double steady_from = run.motion_start + config.ramp;
-    const WindowStatistics height =
-        window_statistics(s.time, s.contact_y, 0.5 * (steady_from + run.motion_stop),
-                          run.motion_stop, tol);
+    const WindowStatistics height = window_statistics(
+        s.time, s.contact_y, 0.5 * (steady_from + run.motion_stop), run.motion_stop, tol);
     m.line_speed = height.slope;
   }
   m.theta_end = window_statistics(s.time, s.theta, run.end - w, run.end, tol);

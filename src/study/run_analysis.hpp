@@ -25,11 +25,11 @@ namespace capsph {
 struct RunMeasurement {
   bool measured = false;  // false: `note` says why (missing columns, no row in a window)
   std::string note;
-  double theta_static = 0;      // degrees: the shared rest state's (set by the study)
-  WindowStatistics theta;       // theta_d over the last window of the moving phase
-  double theta_error = 0;       // standard error of theta.mean (block averages)
-  double line_speed = 0;        // m/s (signed: + up)
-  WindowStatistics theta_end;   // over the last window of the run
+  double theta_static = 0;     // degrees: the shared rest state's (set by the study)
+  WindowStatistics theta;      // theta_d over the last window of the moving phase
+  double theta_error = 0;      // standard error of theta.mean (block averages)
+  double line_speed = 0;       // m/s (signed: + up)
+  WindowStatistics theta_end;  // over the last window of the run
   double theta_end_error = 0;
   double u_wall = 0, u_centre = 0;  // mean slip-probe velocities over the theta window (m/s)
   double slip_length = 0;           // m (inf: a plug; NaN: no slip probe)

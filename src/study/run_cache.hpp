@@ -12,8 +12,8 @@ namespace capsph {
 
 struct CachedRun {
   bool reusable = false;
-  std::string reason;      // why not (for the log): "no run.toml", "status ...", "other overrides"
-  double wall_time = 0;    // s, from the record's summary
+  std::string reason;    // why not (for the log): "no run.toml", "status ...", "other overrides"
+  double wall_time = 0;  // s, from the record's summary
 };
 
 // `scene_text` and `parameters` as the child would record them (Scene::text, describe_scene).

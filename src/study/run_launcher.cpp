@@ -109,8 +109,9 @@ LaunchReport launch_children(const std::vector<ChildJob>& jobs, int max_jobs,
     if (it == running.end()) continue;  // not one of ours
     ChildOutcome& o = report.outcomes[it->second.index];
     o.wall_seconds = std::chrono::duration<double>(Clock::now() - it->second.start).count();
-    o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status)
-                                    : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+    o.exit_code = WIFEXITED(status)     ? WEXITSTATUS(status)
+                  : WIFSIGNALED(status) ? 128 + WTERMSIG(status)
+                                        : -1;
     running.erase(it);
     if (finished) finished(o);
   }

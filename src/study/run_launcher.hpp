@@ -20,9 +20,9 @@ struct ChildJob {
 struct ChildOutcome {
   std::string name;
   bool started = false;
-  int exit_code = -1;     // the exit status, or 128 + signal when a signal killed it
+  int exit_code = -1;  // the exit status, or 128 + signal when a signal killed it
   double wall_seconds = 0;
-  std::string error;      // why it did not start
+  std::string error;  // why it did not start
   bool succeeded() const { return started && exit_code == 0; }
 };
 

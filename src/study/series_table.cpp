@@ -62,8 +62,9 @@ SeriesTable parse_series(const std::string& text, const std::string& file) {
       continue;
     }
     if (fields.size() != names.size())
-      fail(file, number, "expected " + std::to_string(names.size()) + " comma-separated values, got " +
-                             std::to_string(fields.size()));
+      fail(file, number,
+           "expected " + std::to_string(names.size()) + " comma-separated values, got " +
+               std::to_string(fields.size()));
     for (std::size_t k = 0; k < fields.size(); ++k) {
       // strtod reads %.17g text back exactly, and "nan" / "inf" too.
       const char* begin = fields[k].c_str();

@@ -13,12 +13,12 @@
 namespace capsph {
 
 struct WindowStatistics {
-  double begin = 0, end = 0;   // the window [begin, end] (s)
-  std::size_t samples = 0;     // rows inside it
+  double begin = 0, end = 0;     // the window [begin, end] (s)
+  std::size_t samples = 0;       // rows inside it
   double mean = 0, std_dev = 0;  // of the value (std: sample standard deviation, n - 1)
-  double slope = 0;            // least-squares d value / dt
-  double trend_change = 0;     // slope * (end - begin): the change the trend makes over the window
-  bool steady = false;         // >= 3 samples and |trend_change| < tolerance
+  double slope = 0;              // least-squares d value / dt
+  double trend_change = 0;  // slope * (end - begin): the change the trend makes over the window
+  bool steady = false;      // >= 3 samples and |trend_change| < tolerance
 };
 
 // Statistics of value(t) over the rows with begin <= t <= end.

@@ -42,21 +42,25 @@ std::vector<T> array_of(const Table& t, const std::string& key, const std::strin
 
 [[noreturn]] void fail_element(const Table& t, const toml::value& v, const std::string& key,
                                const std::string& expected) {
-  detail::fail(t.context(), &v, t.key_path(key), "expected " + expected + ", got " +
-                                                     detail::describe_value(v));
+  detail::fail(t.context(), &v, t.key_path(key),
+               "expected " + expected + ", got " + detail::describe_value(v));
 }
 
 std::vector<double> positive_numbers(const Table& t, const std::string& key, const char* unit) {
   const std::string expected = std::string("a non-empty array of positive numbers (") + unit + ")";
-  auto numbers = array_of<double>(t, key, expected, [&](const toml::value& v, const std::string& k) {
-    double x = 0;
-    if (v.is_integer()) x = static_cast<double>(v.as_integer());
-    else if (v.is_floating()) x = v.as_floating();
-    else fail_element(t, v, k, std::string("a positive number (") + unit + ")");
-    if (!(x > 0) || !std::isfinite(x))
-      fail_element(t, v, k, std::string("a positive number (") + unit + ")");
-    return x;
-  });
+  auto numbers =
+      array_of<double>(t, key, expected, [&](const toml::value& v, const std::string& k) {
+        double x = 0;
+        if (v.is_integer())
+          x = static_cast<double>(v.as_integer());
+        else if (v.is_floating())
+          x = v.as_floating();
+        else
+          fail_element(t, v, k, std::string("a positive number (") + unit + ")");
+        if (!(x > 0) || !std::isfinite(x))
+          fail_element(t, v, k, std::string("a positive number (") + unit + ")");
+        return x;
+      });
   return numbers;
 }
 
@@ -73,8 +77,9 @@ void read_quasi_static(const Table& study, StudyConfig& c) {
   const Table q = study.table("quasi_static", "[study.quasi_static]", {"speed", "travel", "hold"});
   if (!q.present()) return;
   if (q.has("travel"))
-    q.fail("travel", "removed: the quasi-static run moves the study's travel, like every run "
-                     "(at least 4 lattice spacings); delete this key");
+    q.fail("travel",
+           "removed: the quasi-static run moves the study's travel, like every run "
+           "(at least 4 lattice spacings); delete this key");
   c.quasi_static.enabled = true;
   c.quasi_static.speed = q.real("speed", Range::positive(), "m/s");
   c.quasi_static.hold = q.real("hold", Range::positive(), "s");
@@ -83,8 +88,9 @@ void read_quasi_static(const Table& study, StudyConfig& c) {
 void read_steady(const Table& study, StudyConfig& c) {
   const Table s = study.table("steady", "[study.steady]", {"window", "tolerance"});
   if (s.has("window"))
-    s.fail("window", "moved: [study] window = SECONDS, the length of every averaging window (the "
-                     "same for the static, dynamic and quasi-static angles)");
+    s.fail("window",
+           "moved: [study] window = SECONDS, the length of every averaging window (the "
+           "same for the static, dynamic and quasi-static angles)");
   c.steady_tolerance = s.real("tolerance", Range::positive(), "degrees", c.steady_tolerance);
 }
 
@@ -92,11 +98,12 @@ StudyConfig interpret(const toml::value& root, const detail::ReadContext& ctx) {
   StudyConfig c;
   c.file = ctx.file;
   const Table top(ctx, &root, "", "the top level", {"study"});
-  const Table study = top.table(
-      "study", "[study]",
-      {"name", "scene", "jobs", "threads", "probes", "motion", "viscosity", "surface_tension",
-       "relax", "ramp", "speeds", "travel", "max_move_time", "directions", "interfacial",
-       "quasi_static", "steady", "window", "slip_probe", "set"});
+  const Table study = top.table("study", "[study]",
+                                {"name",          "scene",      "jobs",        "threads",
+                                 "probes",        "motion",     "viscosity",   "surface_tension",
+                                 "relax",         "ramp",       "speeds",      "travel",
+                                 "max_move_time", "directions", "interfacial", "quasi_static",
+                                 "steady",        "window",     "slip_probe",  "set"});
   if (!study.present()) top.fail("study", "missing: a study file is one [study] table");
 
   c.name = study.string("name", std::filesystem::path(ctx.file).stem().string());
@@ -107,13 +114,13 @@ StudyConfig interpret(const toml::value& root, const detail::ReadContext& ctx) {
                 .string();
   c.jobs = static_cast<int>(study.integer("jobs", 1, 1024, "a number of concurrent runs", 0));
   c.threads = static_cast<int>(study.integer("threads", 1, 1024, "threads per run", 1));
-  c.probes = array_of<std::string>(
-      study, "probes", "a non-empty array of probe names",
-      [&](const toml::value& v, const std::string& k) {
-        if (!v.is_string() || v.as_string().str.empty())
-          fail_element(study, v, k, "a probe name (a non-empty string)");
-        return v.as_string().str;
-      });
+  c.probes =
+      array_of<std::string>(study, "probes", "a non-empty array of probe names",
+                            [&](const toml::value& v, const std::string& k) {
+                              if (!v.is_string() || v.as_string().str.empty())
+                                fail_element(study, v, k, "a probe name (a non-empty string)");
+                              return v.as_string().str;
+                            });
   require_distinct(study, "probes", c.probes);
   c.motion = static_cast<int>(study.integer("motion", 0, 1000000, "an index into [[motion]]", 0));
   c.viscosity = study.real("viscosity", Range::positive(), "Pa s");
@@ -124,21 +131,21 @@ StudyConfig interpret(const toml::value& root, const detail::ReadContext& ctx) {
   require_distinct(study, "speeds", c.speeds);
   c.travel = study.real("travel", Range::positive(), "m");
   if (study.has("max_move_time"))
-    study.fail("max_move_time", "removed: every run moves the substrate `travel` metres (at "
-                                "least 4 lattice spacings), however long that takes; delete it");
+    study.fail("max_move_time",
+               "removed: every run moves the substrate `travel` metres (at "
+               "least 4 lattice spacings), however long that takes; delete it");
   c.window = study.real("window", Range::positive(), "s");
   c.slip_probe = study.string("slip_probe", "");
   if (study.has("set"))
-    c.set = array_of<std::string>(study, "set", "an array of \"key=value\" scene overrides",
-                                  [&](const toml::value& v, const std::string& k) {
-                                    if (!v.is_string() ||
-                                        v.as_string().str.find('=') == std::string::npos)
-                                      fail_element(study, v, k, "a \"key=value\" override");
-                                    return v.as_string().str;
-                                  });
+    c.set = array_of<std::string>(
+        study, "set", "an array of \"key=value\" scene overrides",
+        [&](const toml::value& v, const std::string& k) {
+          if (!v.is_string() || v.as_string().str.find('=') == std::string::npos)
+            fail_element(study, v, k, "a \"key=value\" override");
+          return v.as_string().str;
+        });
   for (const std::string& d : study.choices("directions", {"advancing", "receding"}))
-    c.directions.push_back(d == "advancing" ? StudyDirection::advancing
-                                            : StudyDirection::receding);
+    c.directions.push_back(d == "advancing" ? StudyDirection::advancing : StudyDirection::receding);
   if (c.directions.empty()) study.fail("directions", "expected at least one direction");
   c.interfacial = array_of<bool>(study, "interfacial", "a non-empty array of booleans",
                                  [&](const toml::value& v, const std::string& k) {

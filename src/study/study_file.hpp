@@ -17,8 +17,8 @@ const char* direction_name(StudyDirection d);
 // rest state's own creep over the same time removed by a rest branch (study_plan.hpp).
 struct QuasiStaticSettings {
   bool enabled = false;
-  double speed = 0;   // m/s (the protocol: at most max_quasi_static_speed)
-  double hold = 0;    // s of rest after the move
+  double speed = 0;  // m/s (the protocol: at most max_quasi_static_speed)
+  double hold = 0;   // s of rest after the move
 };
 
 // The slowest substrate a quasi-static run may use (m/s): 0.3 mm/s.
@@ -28,19 +28,19 @@ inline constexpr double max_quasi_static_speed = 3e-4;
 inline constexpr double min_travel_spacings = 4;
 
 struct StudyConfig {
-  std::string file;        // the study file, as given
-  std::string name;        // names nothing on disk; printed and recorded
-  std::string scene;       // the base scene, resolved against the study file's directory
-  int jobs = 0;            // concurrent runs; 0 = the number of cores
-  int threads = 1;         // --threads of every run
+  std::string file;                 // the study file, as given
+  std::string name;                 // names nothing on disk; printed and recorded
+  std::string scene;                // the base scene, resolved against the study file's directory
+  int jobs = 0;                     // concurrent runs; 0 = the number of cores
+  int threads = 1;                  // --threads of every run
   std::vector<std::string> probes;  // contact-angle probes: series columns theta_<probe>, ...
-  int motion = 0;          // index of the [[motion]] that moves the substrate
-  double viscosity = 0;        // mu (Pa s) of Ca = mu |v| / sigma
-  double surface_tension = 0;  // sigma (N/m)
-  double relax = 0;            // s at rest before the substrate moves
-  double ramp = 0;             // s, linear ramp of the substrate velocity
-  std::vector<double> speeds;  // m/s, substrate speed magnitudes
-  double travel = 0;           // m of substrate travel of every run (>= min_travel_spacings L0)
+  int motion = 0;                   // index of the [[motion]] that moves the substrate
+  double viscosity = 0;             // mu (Pa s) of Ca = mu |v| / sigma
+  double surface_tension = 0;       // sigma (N/m)
+  double relax = 0;                 // s at rest before the substrate moves
+  double ramp = 0;                  // s, linear ramp of the substrate velocity
+  std::vector<double> speeds;       // m/s, substrate speed magnitudes
+  double travel = 0;  // m of substrate travel of every run (>= min_travel_spacings L0)
   std::vector<StudyDirection> directions;
   std::vector<bool> interfacial;  // with (true) / without (false) the interfacial viscous force
   QuasiStaticSettings quasi_static;

@@ -83,9 +83,9 @@ void set_lattice_window(const StudyConfig& c, double spacing, StudyRun& r) {
 std::vector<StudyRun> plan_study(const StudyConfig& c) {
   const Scene scene = read_scene(c.scene, c.set);
   if (static_cast<std::size_t>(c.motion) >= scene.motions.size())
-    fail(c, "motion", "expected an index into the " + std::to_string(scene.motions.size()) +
-                          " [[motion]] table(s) of " + c.scene + ", got " +
-                          std::to_string(c.motion));
+    fail(c, "motion",
+         "expected an index into the " + std::to_string(scene.motions.size()) +
+             " [[motion]] table(s) of " + c.scene + ", got " + std::to_string(c.motion));
   for (const std::string& p : c.probes) {
     bool found = false;
     std::string names;
@@ -94,19 +94,24 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
       names += (names.empty() ? "" : ", ") + probe.name;
     }
     if (!found)
-      fail(c, "probes", "no [[contact_angle]] probe named '" + p + "' in " + c.scene +
-                            " (probes: " + (names.empty() ? std::string("none") : names) + ")");
+      fail(c, "probes",
+           "no [[contact_angle]] probe named '" + p + "' in " + c.scene +
+               " (probes: " + (names.empty() ? std::string("none") : names) + ")");
   }
   // The cutoff is required and positive whenever the table is present.
   if (scene.interfacial.cutoff <= 0)
     for (bool with : c.interfacial)
       if (with)
-        fail(c, "interfacial", "runs with the interfacial viscous force need an "
-                               "[interfacial_viscosity] table in " + c.scene);
+        fail(c, "interfacial",
+             "runs with the interfacial viscous force need an "
+             "[interfacial_viscosity] table in " +
+                 c.scene);
   if (scene.relax_time > c.relax)
-    fail(c, "relax", "the scene damps velocities until time.relax_time = " +
-                         toml_float(scene.relax_time) + " s, after the substrate starts moving at "
-                         "relax = " + toml_float(c.relax) + " s");
+    fail(c, "relax",
+         "the scene damps velocities until time.relax_time = " + toml_float(scene.relax_time) +
+             " s, after the substrate starts moving at "
+             "relax = " +
+             toml_float(c.relax) + " s");
 
   double half_width = 0;
   if (!c.slip_probe.empty()) {
@@ -117,8 +122,8 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
         half_width = 0.5 * (p.face_hi - p.face_lo);
       }
     if (!found)
-      fail(c, "slip_probe", "no [[velocity_profile]] probe named '" + c.slip_probe + "' in " +
-                                c.scene);
+      fail(c, "slip_probe",
+           "no [[velocity_profile]] probe named '" + c.slip_probe + "' in " + c.scene);
   }
   // Every window must fit the phase it averages: the relaxation, the constant-speed part of the
   // fastest run, the hold.
@@ -127,9 +132,11 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
   if (c.quasi_static.enabled) fastest = std::fmax(fastest, c.quasi_static.speed);
   const double shortest = std::fmin(c.relax, moving_time(c, fastest) - c.ramp);
   if (c.window > shortest || (c.quasi_static.enabled && c.window > c.quasi_static.hold))
-    fail(c, "window", "expected a window (" + toml_float(c.window) + " s) no longer than the "
-                      "relaxation, the constant-speed part of the fastest run (" +
-                      toml_float(moving_time(c, fastest) - c.ramp) + " s) and the hold");
+    fail(c, "window",
+         "expected a window (" + toml_float(c.window) +
+             " s) no longer than the "
+             "relaxation, the constant-speed part of the fastest run (" +
+             toml_float(moving_time(c, fastest) - c.ramp) + " s) and the hold");
 
   const bool has_interfacial = scene.interfacial.cutoff > 0;
   std::vector<StudyRun> runs;
@@ -142,8 +149,8 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
   // The rest branches: the substrate still for as long as a quasi-static run lasts.
   if (c.quasi_static.enabled)
     for (bool with : c.interfacial) {
-      StudyRun r = make_run(c, c.directions.front(), with, c.quasi_static.speed, true,
-                            has_interfacial);
+      StudyRun r =
+          make_run(c, c.directions.front(), with, c.quasi_static.speed, true, has_interfacial);
       r.quasi_static = false;
       r.rest = true;
       r.speed = 0;
@@ -159,8 +166,9 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
   for (std::size_t i = 0; i < runs.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (runs[i].name == runs[j].name)
-        fail(c, "speeds", "two runs would share the directory name '" + runs[i].name +
-                              "': make the speeds differ in their first 3 significant digits");
+        fail(c, "speeds",
+             "two runs would share the directory name '" + runs[i].name +
+                 "': make the speeds differ in their first 3 significant digits");
   return runs;
 }
 
@@ -173,8 +181,9 @@ std::vector<std::string> study_protocol_warnings(const StudyConfig& c) {
                   short_number(min_travel_spacings * scene.spacing) +
                   " m): pinning on the solid lattice cannot show");
   if (!c.quasi_static.enabled)
-    out.push_back("no [study.quasi_static]: theta_s is the relaxed angle, and no hysteresis is "
-                  "measured");
+    out.push_back(
+        "no [study.quasi_static]: theta_s is the relaxed angle, and no hysteresis is "
+        "measured");
   else if (c.quasi_static.speed > max_quasi_static_speed)
     out.push_back("study.quasi_static.speed = " + short_number(c.quasi_static.speed) +
                   " m/s is above " + short_number(max_quasi_static_speed) +
@@ -186,8 +195,8 @@ std::vector<std::string> study_protocol_warnings(const StudyConfig& c) {
   }
   if (c.quasi_static.enabled) lo = std::fmin(lo, c.quasi_static.speed);
   if (hi < 100 * lo * (1 - 1e-9))
-    out.push_back("the speeds span " + short_number(std::log10(hi / lo)) +
-                  " decades (" + short_number(lo) + "-" + short_number(hi) +
+    out.push_back("the speeds span " + short_number(std::log10(hi / lo)) + " decades (" +
+                  short_number(lo) + "-" + short_number(hi) +
                   " m/s): B is fitted from less than two decades of Ca");
   return out;
 }
@@ -199,7 +208,8 @@ StudyRun plan_relaxation(const StudyConfig& c) {
   r.motion_start = r.motion_stop = r.end = c.relax;
   const std::string m = "motion[" + std::to_string(c.motion) + "].";
   r.overrides = c.set;
-  r.overrides.insert(r.overrides.end(), {m + "velocity=[0.0, 0.0]", "time.end=" + toml_float(c.relax)});
+  r.overrides.insert(r.overrides.end(),
+                     {m + "velocity=[0.0, 0.0]", "time.end=" + toml_float(c.relax)});
   return r;
 }
 

@@ -24,11 +24,11 @@ struct StudyRun {
   StudyDirection direction = StudyDirection::advancing;
   bool interfacial = true;
   bool quasi_static = false;
-  bool rest = false;       // a rest branch: no motion (speed 0), as long as the quasi-static run
-  double speed = 0;        // substrate speed magnitude (m/s)
-  double motion_start = 0; // s (= relax)
-  double motion_stop = 0;  // s, the end of the moving phase
-  double end = 0;          // s, the end of the run (motion_stop, or + hold)
+  bool rest = false;        // a rest branch: no motion (speed 0), as long as the quasi-static run
+  double speed = 0;         // substrate speed magnitude (m/s)
+  double motion_start = 0;  // s (= relax)
+  double motion_stop = 0;   // s, the end of the moving phase
+  double end = 0;           // s, the end of the run (motion_stop, or + hold)
   double slip_half_width = 0;  // m, half the distance between the slip probe's faces
   // The theta_d window: `window_periods` whole stick-slip periods L0 / speed of the contact line
   // on the solid lattice, the fewest (at least 2) that are as long as the study's window and fit

@@ -100,8 +100,7 @@ std::vector<Hysteresis> hysteresis_of(const std::vector<StudyFit>& fits) {
 std::vector<Hysteresis> moving_hysteresis_of(const std::vector<StudyRunResult>& results) {
   std::vector<Hysteresis> out;
   for (const StudyRunResult& a : results) {
-    if (!a.run.quasi_static || a.run.direction != StudyDirection::advancing ||
-        !a.measured.measured)
+    if (!a.run.quasi_static || a.run.direction != StudyDirection::advancing || !a.measured.measured)
       continue;
     for (const StudyRunResult& r : results)
       if (r.run.quasi_static && r.run.direction == StudyDirection::receding &&
@@ -109,8 +108,8 @@ std::vector<Hysteresis> moving_hysteresis_of(const std::vector<StudyRunResult>& 
         Hysteresis h;
         h.interfacial = a.run.interfacial;
         h.valid = true;
-        h.degrees = (a.measured.theta.mean - a.measured.creep) -
-                    (r.measured.theta.mean - r.measured.creep);
+        h.degrees =
+            (a.measured.theta.mean - a.measured.creep) - (r.measured.theta.mean - r.measured.creep);
         h.error = std::hypot(a.measured.theta_error, r.measured.theta_error);
         out.push_back(h);
       }
@@ -130,10 +129,11 @@ std::string describe_study(const StudyConfig& c) {
   for (std::size_t i = 0; i < c.probes.size(); ++i)
     o << (i ? ", " : "") << toml_string(c.probes[i]);
   o << "]\nmotion = " << c.motion << "\nviscosity = " << toml_float(c.viscosity)
-    << "\nsurface_tension = " << toml_float(c.surface_tension) << "\nrelax = " << toml_float(c.relax)
-    << "\nramp = " << toml_float(c.ramp) << "\nspeeds = " << list(c.speeds)
-    << "\ntravel = " << toml_float(c.travel) << "\nwindow = " << toml_float(c.window)
-    << "\nslip_probe = " << toml_string(c.slip_probe) << "\nset = [";
+    << "\nsurface_tension = " << toml_float(c.surface_tension)
+    << "\nrelax = " << toml_float(c.relax) << "\nramp = " << toml_float(c.ramp)
+    << "\nspeeds = " << list(c.speeds) << "\ntravel = " << toml_float(c.travel)
+    << "\nwindow = " << toml_float(c.window) << "\nslip_probe = " << toml_string(c.slip_probe)
+    << "\nset = [";
   for (std::size_t i = 0; i < c.set.size(); ++i) o << (i ? ", " : "") << toml_string(c.set[i]);
   o << "]\ndirections = [";
   for (std::size_t i = 0; i < c.directions.size(); ++i)
@@ -233,15 +233,20 @@ std::string study_summary(const std::vector<StudyRunResult>& results,
     const std::string label = std::string(direction_name(f.direction)) +
                               (f.interfacial ? ", with eta*" : ", without eta*");
     if (f.theta_s_source == "quasi_static")
-      std::snprintf(line, sizeof line, "  %-26s theta_s = %.2f +- %.2f deg (quasi-static, creep "
-                    "%+.2f removed)", label.c_str(), f.theta_s, f.theta_s_error, -f.creep);
+      std::snprintf(line, sizeof line,
+                    "  %-26s theta_s = %.2f +- %.2f deg (quasi-static, creep "
+                    "%+.2f removed)",
+                    label.c_str(), f.theta_s, f.theta_s_error, -f.creep);
     else
-      std::snprintf(line, sizeof line, "  %-26s theta_s = %.2f +- %.2f deg (relaxed, no "
-                    "quasi-static run)", label.c_str(), f.theta_s, f.theta_s_error);
+      std::snprintf(line, sizeof line,
+                    "  %-26s theta_s = %.2f +- %.2f deg (relaxed, no "
+                    "quasi-static run)",
+                    label.c_str(), f.theta_s, f.theta_s_error);
     o << line;
     if (f.fit.fitted)
-      std::snprintf(line, sizeof line, "; A = %.4g +- %.2g, B = %.4f +- %.4f, R^2 = %.4f, %zu points\n",
-                    f.fit.A, f.fit.A_error, f.fit.B, f.fit.B_error, f.fit.r_squared, f.fit.points);
+      std::snprintf(line, sizeof line,
+                    "; A = %.4g +- %.2g, B = %.4f +- %.4f, R^2 = %.4f, %zu points\n", f.fit.A,
+                    f.fit.A_error, f.fit.B, f.fit.B_error, f.fit.r_squared, f.fit.points);
     else
       std::snprintf(line, sizeof line, "; %s\n", f.fit.note.c_str());
     o << line;
@@ -257,14 +262,17 @@ std::string study_summary(const std::vector<StudyRunResult>& results,
   }
   for (const Hysteresis& h : hysteresis_of(fits))
     if (h.valid) {
-      std::snprintf(line, sizeof line, "hysteresis %s: theta_s advancing - receding = %.2f +- "
-                    "%.2f deg\n", h.interfacial ? "with eta*" : "without eta*", h.degrees, h.error);
+      std::snprintf(line, sizeof line,
+                    "hysteresis %s: theta_s advancing - receding = %.2f +- "
+                    "%.2f deg\n",
+                    h.interfacial ? "with eta*" : "without eta*", h.degrees, h.error);
       o << line;
     }
   for (const Hysteresis& h : moving_hysteresis_of(results)) {
-    std::snprintf(line, sizeof line, "hysteresis %s, slow runs in motion (whole lattice periods): "
-                  "%.2f +- %.2f deg\n", h.interfacial ? "with eta*" : "without eta*", h.degrees,
-                  h.error);
+    std::snprintf(line, sizeof line,
+                  "hysteresis %s, slow runs in motion (whole lattice periods): "
+                  "%.2f +- %.2f deg\n",
+                  h.interfacial ? "with eta*" : "without eta*", h.degrees, h.error);
     o << line;
   }
   std::snprintf(line, sizeof line,

@@ -15,11 +15,11 @@ namespace capsph {
 
 struct StudyRunResult {
   StudyRun run;
-  bool completed = false;  // a completed run record (now or reused)
-  bool reused = false;     // not rerun: its directory already held this run
-  int exit_code = 0;       // of the child, when it ran and failed
-  std::string log;         // <run>/log.txt
-  double wall_seconds = 0; // of the run (its record's wall_time)
+  bool completed = false;   // a completed run record (now or reused)
+  bool reused = false;      // not rerun: its directory already held this run
+  int exit_code = 0;        // of the child, when it ran and failed
+  std::string log;          // <run>/log.txt
+  double wall_seconds = 0;  // of the run (its record's wall_time)
   RunMeasurement measured;
 
   // Ca = mu |v| / sigma with the measured contact-line speed.

@@ -55,7 +55,8 @@ ErrorTarget parse_error_target(const std::string& text) {
   char* end = nullptr;
   const double v = number.empty() ? NAN : std::strtod(number.c_str(), &end);
   if (number.empty() || end != number.c_str() + number.size() || !(v > 0) || !std::isfinite(v))
-    throw std::invalid_argument("--error '" + text + "': expected a positive relative error "
+    throw std::invalid_argument("--error '" + text +
+                                "': expected a positive relative error "
                                 "(\"1%\" or \"0.01\") or, for an angle, degrees (\"0.5deg\")");
   t.value = percent ? v / 100 : v;
   return t;
@@ -77,8 +78,8 @@ SettingChoice choose_setting(const TradeoffProblem& problem,
     return !b || a->cpu_s < b->cpu_s;
   };
   for (const TradeoffSetting& s : problem.settings) {
-    const bool status_ok = std::find(choosable_status.begin(), choosable_status.end(),
-                                     s.status) != choosable_status.end();
+    const bool status_ok = std::find(choosable_status.begin(), choosable_status.end(), s.status) !=
+                           choosable_status.end();
     const bool defines_reference = s.label == problem.reference_source;
     const double error = error_in(s, target);
     if (!status_ok || defines_reference || !std::isfinite(error) || !(s.cpu_s > 0)) continue;
@@ -109,7 +110,8 @@ std::vector<std::string> staleness(const TradeoffProblem& problem, int physics_r
     if (here != table)
       reasons.push_back("its scene (" + problem.scene +
                         " with the table's --set values) resolves to other physics than was "
-                        "measured: " + first_difference(here, table));
+                        "measured: " +
+                        first_difference(here, table));
   } catch (const std::exception& e) {
     reasons.push_back("its scene no longer reads with the table's --set values: " +
                       std::string(e.what()));
@@ -121,10 +123,10 @@ std::string wall_model(const TradeoffProblem& problem) {
   std::string out, table;
   for (const std::string& line : physics_lines(problem.model)) {
     const std::string header = line.substr(0, line.find(' '));  // "[repulsive_wall]", "[[wall]]"
-    const bool walls = (header.find("wall") != std::string::npos ||
-                        header.find("interfacial") != std::string::npos ||
-                        header == "[boundary]") &&
-                       header != "[[wall]]";
+    const bool walls =
+        (header.find("wall") != std::string::npos ||
+         header.find("interfacial") != std::string::npos || header == "[boundary]") &&
+        header != "[[wall]]";
     if (!walls || line == header) continue;
     const std::string entry = line.substr(header.size() + 1);
     out += header == table ? ", " + entry : (out.empty() ? "" : "; ") + header + " " + entry;

@@ -23,11 +23,11 @@ ErrorTarget parse_error_target(const std::string& text);
 double error_in(const TradeoffSetting& s, const ErrorTarget& target);
 
 struct SettingChoice {
-  const TradeoffSetting* chosen = nullptr;         // the cheapest meeting the target; null: none
+  const TradeoffSetting* chosen = nullptr;  // the cheapest meeting the target; null: none
   const TradeoffSetting* without_compensation = nullptr;  // if chosen is a compensation: the
-                                                           // cheapest that is not (null: none)
-  const TradeoffSetting* most_accurate = nullptr;  // the smallest error of the candidates
-  std::size_t candidates = 0;                      // settings with a measured error and cost
+                                                          // cheapest that is not (null: none)
+  const TradeoffSetting* most_accurate = nullptr;         // the smallest error of the candidates
+  std::size_t candidates = 0;                             // settings with a measured error and cost
 };
 
 // Candidates: settings with a choosable status, a finite error and a positive CPU time, except

@@ -75,12 +75,12 @@ TradeoffProblem read_problem(const Table& p, const std::filesystem::path& dir) {
   out.code_version = p.string("code_version", "");
   out.git_description = p.string("git_description", "");
   out.build = p.string("build", "");
-  out.physics_revision = static_cast<int>(p.integer("physics_revision", 1, 1000000,
-                                                    "a physics revision", 0));
-  for (const Table& s : p.tables("setting", "[[problem.setting]]",
-                                 {"label", "knob", "value", "status", "measured", "scatter",
-                                  "error_abs", "error_rel", "change_rel", "cpu_s", "compensation",
-                                  "set"}))
+  out.physics_revision =
+      static_cast<int>(p.integer("physics_revision", 1, 1000000, "a physics revision", 0));
+  for (const Table& s :
+       p.tables("setting", "[[problem.setting]]",
+                {"label", "knob", "value", "status", "measured", "scatter", "error_abs",
+                 "error_rel", "change_rel", "cpu_s", "compensation", "set"}))
     out.settings.push_back(read_setting(s, out.unit));
   int defaults = 0;
   for (const TradeoffSetting& s : out.settings) defaults += s.knob == "default";
@@ -120,9 +120,9 @@ TradeoffTable read_tradeoff_table(const std::filesystem::path& path) {
   }
   const detail::ReadContext ctx{file};
   const Table top(ctx, &root, "", "the top level", {"table", "problem"});
-  const Table head = top.table("table", "[table]",
-                               {"format_version", "written", "sweep", "source", "cost",
-                                "choosable_status"});
+  const Table head =
+      top.table("table", "[table]",
+                {"format_version", "written", "sweep", "source", "cost", "choosable_status"});
   if (!head.present()) top.fail("table", "missing: the table starts with a [table] header");
   TradeoffTable t;
   t.file = file;
@@ -137,11 +137,11 @@ TradeoffTable read_tradeoff_table(const std::filesystem::path& path) {
   t.cost = head.string("cost", "");
   t.choosable_status = strings(head, "choosable_status");
   if (t.choosable_status.empty()) t.choosable_status = {"ok"};
-  for (const Table& p : top.tables("problem", "[[problem]]",
-                                   {"name", "title", "quantity", "unit", "reference",
-                                    "reference_source", "reference_text", "scene", "overrides",
-                                    "model", "code_version", "git_description", "build",
-                                    "physics_revision", "setting"}))
+  for (const Table& p :
+       top.tables("problem", "[[problem]]",
+                  {"name", "title", "quantity", "unit", "reference", "reference_source",
+                   "reference_text", "scene", "overrides", "model", "code_version",
+                   "git_description", "build", "physics_revision", "setting"}))
     t.problems.push_back(read_problem(p, path.parent_path()));
   if (t.problems.empty()) top.fail("problem", "missing: the table has no [[problem]]");
   return t;

@@ -31,7 +31,7 @@ struct TradeoffProblem {
   std::vector<std::string> overrides;  // the default setting's --set values
   std::string model;                   // resolved parameters its default run recorded
   std::string code_version, git_description, build;
-  int physics_revision = 0;            // 0: not recorded
+  int physics_revision = 0;  // 0: not recorded
   std::vector<TradeoffSetting> settings;
 
   bool is_angle() const { return unit == "deg"; }

@@ -32,7 +32,8 @@ ParticleState<Kokkos::HostSpace> layered_liquid(double cx, double cy, double R, 
     const double r = outside ? R + (k + 0.5) * L0 : R - (k + 0.5) * L0;
     // Points at arc spacing L0, over the part of the circle within the box's reach.
     const double half = std::fmin(pi, (box.xmax - box.xmin + box.ymax - box.ymin) / r);
-    const double centre = std::atan2(0.5 * (box.ymin + box.ymax) - cy, 0.5 * (box.xmin + box.xmax) - cx);
+    const double centre =
+        std::atan2(0.5 * (box.ymin + box.ymax) - cy, 0.5 * (box.xmin + box.xmax) - cx);
     const long n = static_cast<long>(2 * half * r / L0);
     for (long m = 0; m <= n; ++m) {
       const double phi = centre - half + 2 * half * m / std::fmax(1.0, double(n));
@@ -77,8 +78,8 @@ Slot make_slot(double theta_deg, double a, double L0, double depth0) {
     return in_slot(x, y) && below && y < depth0 + a + 5 * L0;
   };
   if (std::fabs(c) < 1e-9)  // 90 degrees: a flat surface, a lattice with its top row at depth0
-    slot.state = layered_liquid(a, -1e6, 1e6 + depth0, false, L0, in_slot,
-                                Box{0, 0, 2 * a, depth0});
+    slot.state =
+        layered_liquid(a, -1e6, 1e6 + depth0, false, L0, in_slot, Box{0, 0, 2 * a, depth0});
   else
     slot.state = layered_liquid(a, yc, R, c > 0, L0, keep, Box{0, 0, 2 * a, depth0 + a});
   slot.grid = make_cell_grid(Box{-10 * L0, -10 * L0, 2 * a + 10 * L0, depth0 + 3 * a}, 3.9 * L0,
@@ -136,8 +137,8 @@ TEST(ContactAngle, SessileCap) {
   for (double theta : {45.0, 65.0, 120.0}) {
     const double t = theta * pi / 180, R = 40.0, yc = -R * std::cos(t);  // wall at y = 0
     Slot s;
-    s.state = layered_liquid(0, yc, R, false, L0, [](double, double y) { return y > 0; },
-                             Box{-60, 0, 60, 90});
+    s.state = layered_liquid(
+        0, yc, R, false, L0, [](double, double y) { return y > 0; }, Box{-60, 0, 60, 90});
     s.grid = make_cell_grid(Box{-80, -10, 80, 100}, 3.9 * L0, false, false);
     const LiquidField liquid(s.state, s.grid, SmoothingKernelKind::gaussian, h, L0);
     const auto left = measure_contact_angle(liquid, WallLine{0, 0, 0, 1}, {1, 0}, {2 * h, 8 * h});

@@ -49,8 +49,8 @@ Evaluated evaluate_csf(const Scene& scene) {
   ParticleState<Space> state;
   deep_copy_state(state, build_particles(scene));
   const GaussianKernel kernel(scene.smoothing_length());
-  const CellGrid grid = make_cell_grid(scene.domain, kernel.support(), scene.periodic_x,
-                                       scene.periodic_y);
+  const CellGrid grid =
+      make_cell_grid(scene.domain, kernel.support(), scene.periodic_x, scene.periodic_y);
   CellList<ExecSpace> cells;
   cells.build_by_kind(grid, state);
   cells.reorder(state);
@@ -67,25 +67,27 @@ Evaluated evaluate_csf(const Scene& scene) {
   const Kokkos::RangePolicy<ExecSpace> all(0, n);
   const Real w0 = kernel.value_sq(Real(0));
   Kokkos::parallel_for(all, CsfStart<Space>{f, state.mass, state.material, materials});
-  gather_pairs<ExecSpace>("gradient", ColourGradientPairs<GaussianKernel, Space>{
-                                          kernel, state.x, state.y, f}, fluid, 0, n, true);
+  gather_pairs<ExecSpace>("gradient",
+                          ColourGradientPairs<GaussianKernel, Space>{kernel, state.x, state.y, f},
+                          fluid, 0, n, true);
   Kokkos::parallel_for(all, CsfSmoothingStart<Space>{f, w0});
-  gather_pairs<ExecSpace>("smoothing", GradientSmoothingPairs<GaussianKernel, Space>{
-                                           kernel, state.x, state.y, f}, fluid, 0, n, true);
+  gather_pairs<ExecSpace>(
+      "smoothing", GradientSmoothingPairs<GaussianKernel, Space>{kernel, state.x, state.y, f},
+      fluid, 0, n, true);
   Kokkos::parallel_for(all, CsfUnitNormal<Space>{f, 0.02 / kernel.h, w0});
-  gather_pairs<ExecSpace>("curvature", CurvaturePairs<GaussianKernel, Space>{
-                                           kernel, state.x, state.y, f}, fluid, 0, n, true);
+  gather_pairs<ExecSpace>("curvature",
+                          CurvaturePairs<GaussianKernel, Space>{kernel, state.x, state.y, f}, fluid,
+                          0, n, true);
   Kokkos::parallel_for(all, CsfAcceleration<Space>{f, state.mass, ax, ay, sigma, kernel.h});
 
   // The term's stage, as a run builds it.
   TermStages<ExecSpace> stages;
   scene.terms.at(0)->append_stages(stages, scene);
-  const StageContext<ExecSpace> ctx{state,     fluid,
-                                    cells.view(Segment::solid), n,
-                                    materials, make_partner_data<ExecSpace>(materials, state),
-                                    {},        {},
-                                    0,         {},
-                                    {}};
+  const StageContext<ExecSpace> ctx{
+      state, fluid,     cells.view(Segment::solid),
+      n,     materials, make_partner_data<ExecSpace>(materials, state),
+      {},    {},        0,
+      {},    {}};
   Kokkos::deep_copy(state.ax, 0.0);
   Kokkos::deep_copy(state.ay, 0.0);
   for (const auto& stage : stages) stage->run(ctx);
@@ -94,9 +96,8 @@ Evaluated evaluate_csf(const Scene& scene) {
     const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
     return std::vector<double>(h.data(), h.data() + h.extent(0));
   };
-  return {create_host_copy(state), host(f.nx),         host(f.ny),        host(f.ux),
-          host(f.uy),              host(f.has_normal), host(f.curvature), host(f.volume),
-          host(ax),                host(ay)};
+  return {create_host_copy(state), host(f.nx),        host(f.ny),     host(f.ux), host(f.uy),
+          host(f.has_normal),      host(f.curvature), host(f.volume), host(ax),   host(ay)};
 }
 
 template <class ExecSpace>
@@ -105,11 +106,11 @@ TYPED_TEST_SUITE(CsfOperatorTest, capsph::testing::Backends, capsph::testing::Ba
 
 TYPED_TEST(CsfOperatorTest, DiscHasCurvatureOneOverR) {
   const double R = 20 * spacing;
-  const Scene scene = parse_scene(
-      scene_text("min = [-1e-3, -1e-3]\nmax = [1e-3, 1e-3]\n",
-                 "[[block]]\nname = \"drop\"\nshape = \"disc\"\nmaterial = \"liquid\"\n"
-                 "center = [0.0, 0.0]\nradius = 5e-4\n"),
-      "disc.toml");
+  const Scene scene =
+      parse_scene(scene_text("min = [-1e-3, -1e-3]\nmax = [1e-3, 1e-3]\n",
+                             "[[block]]\nname = \"drop\"\nshape = \"disc\"\nmaterial = \"liquid\"\n"
+                             "center = [0.0, 0.0]\nradius = 5e-4\n"),
+                  "disc.toml");
   const Evaluated e = evaluate_csf<TypeParam>(scene);
   const auto& s = e.state;
   int with_normal = 0;
@@ -126,9 +127,10 @@ TYPED_TEST(CsfOperatorTest, DiscHasCurvatureOneOverR) {
   }
   ASSERT_GT(with_normal, 0);
   const double mean = sum / with_normal, rms = std::sqrt(sum2 / with_normal - mean * mean);
-  std::printf("disc R = 20 L0: %d particles with a normal (down to r = %.2f R), nhat . (-rhat) >= "
-              "%.5f, kappa r = %.4f +- %.4f\n",
-              with_normal, deepest / R, worst_alignment, mean, rms);
+  std::printf(
+      "disc R = 20 L0: %d particles with a normal (down to r = %.2f R), nhat . (-rhat) >= "
+      "%.5f, kappa r = %.4f +- %.4f\n",
+      with_normal, deepest / R, worst_alignment, mean, rms);
   // The normal band reaches |nbar| h = 0.02, about 2-3 L0 inside the edge (docs/csf.md);
   // measured down to r = 0.84 R (3.2 L0).
   EXPECT_LT(deepest, R - 2 * spacing);
@@ -158,8 +160,10 @@ TYPED_TEST(CsfOperatorTest, DiscHasCurvatureOneOverR) {
   }
   const double edge_mean = edge_sum / with_normal;
   const double edge_rms = std::sqrt(edge_sum2 / with_normal - edge_mean * edge_mean);
-  std::printf("disc: edge curvature from the force kappa_s R_edge = %.4f +- %.4f (R_edge %.2f "
-              "L0)\n", edge_mean, edge_rms, r_edge / spacing);
+  std::printf(
+      "disc: edge curvature from the force kappa_s R_edge = %.4f +- %.4f (R_edge %.2f "
+      "L0)\n",
+      edge_mean, edge_rms, r_edge / spacing);
   // Within the Laplace test's 5 % (measured -3.4 %); without the correction to the edge the
   // force's curvature is that of the particle's own level line, 1/r, 4-8 % higher.
   EXPECT_NEAR(edge_mean, 1.0, 0.05);
@@ -181,8 +185,8 @@ TYPED_TEST(CsfOperatorTest, SlabSurfaceCarriesHalfTheColourJump) {
     kappa = std::fmax(kappa, std::fabs(e.kappa[i]));
   }
   top /= columns * spacing;
-  std::printf("slab: sum V n_y / L0 per column at the top surface %.5f, max |kappa| %.3e 1/m\n", top,
-              kappa);
+  std::printf("slab: sum V n_y / L0 per column at the top surface %.5f, max |kappa| %.3e 1/m\n",
+              top, kappa);
   // The continuum value is -1/2 (the colour falls from 1 to 1/2 at the edge); the lattice sum
   // of the Gaussian differs by its truncation (e^-9) and the lattice's quadrature (measured
   // -0.4992); 1 % is the margin, a quarter of the factor-2 force's error budget of the Laplace

@@ -31,9 +31,8 @@ TYPED_TEST_SUITE(LaplaceCsfTest, capsph::testing::Backends, capsph::testing::Bac
 TYPED_TEST(LaplaceCsfTest, PressureJumpIsSigmaOverR) {
   const double L0 = 2.5e-5, sigma = 0.073;
   const double radius_in_spacings = 18;
-  const Scene scene =
-      read_scene(capsph::testing::case_path("laplace_drop_csf.toml"),
-                 {"block.drop.radius=" + std::to_string(radius_in_spacings * L0)});
+  const Scene scene = read_scene(capsph::testing::case_path("laplace_drop_csf.toml"),
+                                 {"block.drop.radius=" + std::to_string(radius_in_spacings * L0)});
   // The force pulls the outer row onto the next: its kernel-weighted number density is 0.89 of
   // a full lattice's (about 0.6 with the pair force), so the interface is taken below 0.95
   // rather than the default 0.8 (analysis/drop_analysis.hpp).

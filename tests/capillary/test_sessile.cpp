@@ -53,8 +53,8 @@ TYPED_TEST(SessileTest, ReachesTheCalibratedAngle) {
         "cap %.2f; %s after %.1f ms, %ld steps, %.1f s; min gap to the top solid row %.2f L0, "
         "nearest solid %.2f L0; mu|u|max/sigma %.2e\n",
         r.ratio, targets[k], r.final_angle.left, r.final_angle.right, r.left_std, r.right_std,
-        r.final_angle.fitted, r.final_angle.cap, r.steady ? "steady" : "NOT steady",
-        1e3 * r.time, r.steps, r.wall_seconds, r.min_gap / L0, r.min_solid_distance / L0,
+        r.final_angle.fitted, r.final_angle.cap, r.steady ? "steady" : "NOT steady", 1e3 * r.time,
+        r.steps, r.wall_seconds, r.min_gap / L0, r.min_solid_distance / L0,
         mu * r.max_speed / sigma);
     ASSERT_TRUE(r.final_angle.valid);
     EXPECT_TRUE(r.steady);

@@ -21,10 +21,10 @@ TEST(SurfaceTensionKey, StrengthFromCalibratedSigma) {
   ASSERT_NE(at, std::string::npos);
   const auto end = text.find_first_of("}\n", at);
   text.replace(at, end - at, ", surface_tension = 0.073 ");
-  const Scene scene = parse_scene(text, "laplace_sigma.toml", {"pair_force.calibration_ratio=1.027"});
+  const Scene scene =
+      parse_scene(text, "laplace_sigma.toml", {"pair_force.calibration_ratio=1.027"});
   const Real s = scene.pair_force.strength[0];
-  EXPECT_NEAR(continuum_surface_tension(scene.pair_force, scene.spacing, s) * 1.027, 0.073,
-              1e-12);
+  EXPECT_NEAR(continuum_surface_tension(scene.pair_force, scene.spacing, s) * 1.027, 0.073, 1e-12);
   EXPECT_NEAR(s, explicit_s.pair_force.strength[0], 0.005 * explicit_s.pair_force.strength[0]);
 }
 

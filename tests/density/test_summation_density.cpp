@@ -69,9 +69,9 @@ std::vector<double> cell_list_density(const Kernel& w, const Particles& p, const
   using Space = typename ExecSpace::memory_space;
   auto state = make_state<Space>(p);
   if (columns_per_support == 0) columns_per_support = rows_per_support;
-  const CellGrid grid = make_cell_grid(geo.box, w.support(), geo.periodic_x, geo.periodic_y,
-                                       w.support() / columns_per_support,
-                                       w.support() / rows_per_support);
+  const CellGrid grid =
+      make_cell_grid(geo.box, w.support(), geo.periodic_x, geo.periodic_y,
+                     w.support() / columns_per_support, w.support() / rows_per_support);
   CellList<ExecSpace> list;
   const CellListReport report = list.build_by_kind(grid, state);
   EXPECT_EQ(report.outside_count, 0);

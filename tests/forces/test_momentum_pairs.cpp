@@ -119,9 +119,9 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
   ParticleState<Space> s;
   deep_copy_state(s, c.state);
   // The solver's grid: rows of half the support, columns of a quarter.
-  const CellGrid grid = make_cell_grid(c.box, kernel.support(), c.periodic_x, false,
-                                       kernel.support() / columns_per_support,
-                                       kernel.support() / cells_per_support);
+  const CellGrid grid =
+      make_cell_grid(c.box, kernel.support(), c.periodic_x, false,
+                     kernel.support() / columns_per_support, kernel.support() / cells_per_support);
   CellList<ExecSpace> list;
   EXPECT_EQ(list.build_by_kind(grid, s).outside_count, 0);
   list.reorder(s);
@@ -130,19 +130,29 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
   const int n = static_cast<int>(s.size()), n_fluid = 18 * columns;
   const auto partners = make_partner_data<ExecSpace>(two_materials<Space>(), s);
   Kokkos::View<Real*, Space> p_term("p_over_rho2", n);
-  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n), PressureTerm<Space>{s.p, s.rho, p_term});
+  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n),
+                       PressureTerm<Space>{s.p, s.rho, p_term});
   using Fluid = MomentumPairs<GaussianKernel, Viscosity, Space, S>;
-  const Fluid fluid{kernel, make_viscosity<Viscosity, Space>(h), partners, s.x, s.y, s.vx, s.vy,
-                    s.rho, p_term, s.mass, s.ax, s.ay};
+  const Fluid fluid{kernel,   make_viscosity<Viscosity, Space>(h),
+                    partners, s.x,
+                    s.y,      s.vx,
+                    s.vy,     s.rho,
+                    p_term,   s.mass,
+                    s.ax,     s.ay};
   if (how == Traversal::brute_force) {
     // Every pair, periodic images by the minimum image, in Real.
     const auto host = create_host_copy(s);
     const auto host_term = Kokkos::create_mirror_view_and_copy(Host(), p_term);
     Accelerations a{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
-    const auto hp = make_partner_data<Kokkos::DefaultHostExecutionSpace>(two_materials<Host>(), host);
+    const auto hp =
+        make_partner_data<Kokkos::DefaultHostExecutionSpace>(two_materials<Host>(), host);
     using HostFluid = MomentumPairs<GaussianKernel, Viscosity, Host, S>;
-    const HostFluid hf{kernel, make_viscosity<Viscosity, Host>(h), hp, host.x, host.y, host.vx,
-                       host.vy, host.rho, host_term, host.mass, host.ax, host.ay};
+    const HostFluid hf{kernel,    make_viscosity<Viscosity, Host>(h),
+                       hp,        host.x,
+                       host.y,    host.vx,
+                       host.vy,   host.rho,
+                       host_term, host.mass,
+                       host.ax,   host.ay};
     auto walk = [&](const auto& term, int i, int j_begin, int j_end) {
       const auto own = term.own(i);
       const double cut2 = term.cutoff() * term.cutoff();
@@ -163,8 +173,12 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
       // The walk sums no-slip walls (the only wall policy with views to rebind to the host).
       if constexpr (std::is_same_v<WallViscosity, MorrisWallViscosity<Space>>) {
         const MomentumPairs<GaussianKernel, MorrisWallViscosity<Host>, Host, S> hw{
-            kernel, bind_to_state(MorrisWallViscosity<Host>{h, {}, {}, {}}, host), hp, host.x,
-            host.y, host.vx, host.vy, host.rho, host_term, host.mass, host.ax, host.ay};
+            kernel,    bind_to_state(MorrisWallViscosity<Host>{h, {}, {}, {}}, host),
+            hp,        host.x,
+            host.y,    host.vx,
+            host.vy,   host.rho,
+            host_term, host.mass,
+            host.ax,   host.ay};
         walk(hw, i, n_fluid, n);
       }
     }
@@ -181,8 +195,12 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
   if (!swept) gather_pairs<ExecSpace>("fluid", fluid, list.view(Segment::fluid), 0, n_fluid, true);
   if constexpr (!std::is_void_v<WallViscosity>) {
     const MomentumPairs<GaussianKernel, WallViscosity, Space, S> wall{
-        kernel, bind_to_state(make_viscosity<WallViscosity, Space>(h), s), partners, s.x, s.y,
-        s.vx, s.vy, s.rho, p_term, s.mass, s.ax, s.ay};
+        kernel,   bind_to_state(make_viscosity<WallViscosity, Space>(h), s),
+        partners, s.x,
+        s.y,      s.vx,
+        s.vy,     s.rho,
+        p_term,   s.mass,
+        s.ax,     s.ay};
     gather_pairs<ExecSpace>("walls", wall, list.view(Segment::solid), 0, n_fluid, false);
   }
   const auto host = create_host_copy(s);  // fences
@@ -243,8 +261,8 @@ TYPED_TEST(MomentumSweepTest, SweepMatchesGatherInDouble) {
   sweep_matches_gather<TypeParam, NoViscosity, double>("pressure only", double_tolerance);
   sweep_matches_gather<TypeParam, ArtificialViscosity, double>("artificial", double_tolerance);
   sweep_matches_gather<TypeParam, LaminarViscosity, double>("laminar", double_tolerance);
-  sweep_matches_gather<TypeParam, ArtificialAnd<LaminarViscosity>, double>(
-      "artificial and laminar", double_tolerance);
+  sweep_matches_gather<TypeParam, ArtificialAnd<LaminarViscosity>, double>("artificial and laminar",
+                                                                           double_tolerance);
 }
 
 TYPED_TEST(MomentumSweepTest, SweepMatchesGatherInFloat) {
@@ -260,10 +278,10 @@ TYPED_TEST(MomentumPairsTest, GatherFindsEveryPair) {
   for (const bool periodic : {false, true}) {
     SCOPED_TRACE(periodic ? "periodic x" : "bounded");
     const Configuration c = make_configuration(1.0 / 64, periodic, rng);
-    expect_close(accelerations<TypeParam, LaminarViscosity, double, Wall>(c, Traversal::gather),
-                 accelerations<TypeParam, LaminarViscosity, double, Wall>(c,
-                                                                          Traversal::brute_force),
-                 double_tolerance);
+    expect_close(
+        accelerations<TypeParam, LaminarViscosity, double, Wall>(c, Traversal::gather),
+        accelerations<TypeParam, LaminarViscosity, double, Wall>(c, Traversal::brute_force),
+        double_tolerance);
   }
 }
 

@@ -1,6 +1,6 @@
-// libFuzzer target for the scene reader (docs/reliability.md): any byte string given as a scene file must
-// either parse into a Scene or be rejected with a SceneError that names the file; anything else
-// (another exception, a crash, a sanitizer report, a hang) is a bug. Built by
+// libFuzzer target for the scene reader (docs/reliability.md): any byte string given as a scene
+// file must either parse into a Scene or be rejected with a SceneError that names the file;
+// anything else (another exception, a crash, a sanitizer report, a hang) is a bug. Built by
 // -DCAPSPH_ENABLE_FUZZING=ON with clang (tests/fuzz/CMakeLists.txt); run by scripts/fuzz.
 #include "scene/scene_reader.hpp"
 

@@ -22,10 +22,10 @@ using HostState = ParticleState<Kokkos::HostSpace>;
 constexpr int steps = 400;
 
 Scene coarse_dam_break(double skin) {
-  return read_scene(capsph::testing::case_path("dam_break.toml"),
-                    {"discretisation.spacing=0.05", "domain.min=[-0.2, -0.2]",
-                     "domain.max=[4.2, 5.0]",
-                     "discretisation.skin_over_spacing=" + std::to_string(skin)});
+  return read_scene(
+      capsph::testing::case_path("dam_break.toml"),
+      {"discretisation.spacing=0.05", "domain.min=[-0.2, -0.2]", "domain.max=[4.2, 5.0]",
+       "discretisation.skin_over_spacing=" + std::to_string(skin)});
 }
 
 // The largest distance over all pairs (brute force) of the pairs within `cutoff` now that were

@@ -29,7 +29,6 @@ using capsph::testing::TempDir;
 using capsph::testing::read_text;
 constexpr auto entries = capsph::testing::directory_entries;
 
-
 // Runs `f`, expecting std::runtime_error whose message contains every one of `parts`.
 template <class F>
 void expect_failure(F f, const std::vector<std::string>& parts) {

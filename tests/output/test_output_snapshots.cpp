@@ -37,7 +37,6 @@ using capsph::testing::TempDir;
 using capsph::testing::read_text;
 constexpr auto entries = capsph::testing::directory_entries;
 
-
 RunInfo sample_info() {
   RunInfo info;
   info.scene_name = "dam break \"tall\" <&>";
@@ -130,8 +129,10 @@ TEST(SnapshotFile, EveryDatasetHoldsTheStateBitwise) {
   std::map<std::string, const int*> integer;
   state.for_each_field([&](const char* name, const auto& view) {
     using T = typename std::decay_t<decltype(view)>::value_type;
-    if constexpr (std::is_integral_v<T>) integer[name] = view.data();
-    else real[name] = view.data();
+    if constexpr (std::is_integral_v<T>)
+      integer[name] = view.data();
+    else
+      real[name] = view.data();
   });
   std::set<std::string> covered;  // state fields some dataset holds
   const auto& layout = particle_snapshot_layout();
@@ -155,8 +156,8 @@ TEST(SnapshotFile, EveryDatasetHoldsTheStateBitwise) {
     const auto back = read_dataset<double>(file, d.path, H5T_NATIVE_DOUBLE, {11});
     for (std::size_t i = 0; i < 11; ++i) {
       const bool fluid = state.kind(i) == 0;
-      const bool shown = d.values == SnapshotValues::scalar ||
-                         (d.values == SnapshotValues::fluid_only) == fluid;
+      const bool shown =
+          d.values == SnapshotValues::scalar || (d.values == SnapshotValues::fluid_only) == fluid;
       if (shown)
         EXPECT_TRUE(same_bits(back[i], real.at(d.sources[0])[i])) << i;
       else
@@ -275,8 +276,9 @@ TEST(SnapshotWriter, XdmfListsThreeSnapshotsWithExistingDatasets) {
     }
   }
   // The metadata is in the index too, XML-escaped.
-  EXPECT_NE(xmf.find("Name=\"capsph.scene_name\" Value=\"dam break &quot;tall&quot; &lt;&amp;&gt;\""),
-            std::string::npos);
+  EXPECT_NE(
+      xmf.find("Name=\"capsph.scene_name\" Value=\"dam break &quot;tall&quot; &lt;&amp;&gt;\""),
+      std::string::npos);
   EXPECT_NE(xmf.find("Name=\"capsph.code_version\" Value=\"" + info.code_version + "\""),
             std::string::npos);
 }

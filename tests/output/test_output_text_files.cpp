@@ -42,7 +42,8 @@ RunInfo sample_info() {
   RunInfo info;
   info.scene_name = "dam \"break\"";
   info.scene_file = "cases/dam break.toml";
-  info.scene_text = "# dam\n[scene]\nname = \"dam\"\t# café \\ \"\"\" '''\n\n[[block]]\r\nmax = [1, 2]\n";
+  info.scene_text =
+      "# dam\n[scene]\nname = \"dam\"\t# café \\ \"\"\" '''\n\n[[block]]\r\nmax = [1, 2]\n";
   info.parameters = "spacing = 0.01\nkernel = \"wendland_c2\"";  // no final newline
   info.backend = "serial";
   info.threads = 3;
@@ -100,10 +101,15 @@ void expect_metadata(const std::map<std::string, std::string>& found, const RunI
 
 // Doubles from random bit patterns (every exponent and payload), plus the edge cases.
 std::vector<double> awkward_doubles(std::size_t count) {
-  std::vector<double> values = {0.0, -0.0, 0.1, 1.0 / 3, std::numeric_limits<double>::denorm_min(),
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                0.1,
+                                1.0 / 3,
+                                std::numeric_limits<double>::denorm_min(),
                                 std::numeric_limits<double>::max(),
                                 std::numeric_limits<double>::lowest(),
-                                std::numeric_limits<double>::infinity(), 123456789.0};
+                                std::numeric_limits<double>::infinity(),
+                                123456789.0};
   std::mt19937_64 bits(12345);
   while (values.size() < count) {
     const std::uint64_t b = bits();
@@ -138,8 +144,9 @@ TEST(TimeSeriesWriter, HeaderAndRowsReadBackExactly) {
   EXPECT_NE(lines[0].find("capsph time series"), std::string::npos);
   expect_metadata(parse_comment_block(lines), info);
   ASSERT_EQ(lines.size(), first_data + 1 + 40);
-  EXPECT_EQ(lines[first_data],
-            "time,step,dt,kinetic_energy,momentum_x,momentum_y,max_density_deviation,surface_energy");
+  EXPECT_EQ(
+      lines[first_data],
+      "time,step,dt,kinetic_energy,momentum_x,momentum_y,max_density_deviation,surface_energy");
   for (std::size_t r = 0; r < 40; ++r) {
     std::istringstream row(lines[first_data + 1 + r]);
     std::size_t c = 0;
@@ -301,7 +308,8 @@ TEST(RunRecord, TomlFloatsAndStringsReadBackExactly) {
   std::string every_byte;
   for (int c = 1; c < 128; ++c) every_byte += static_cast<char>(c);
   every_byte += "é\u00e9\u4e2d";
-  for (const std::string& text : {every_byte, std::string("\""), std::string("a\"\"\"\"b\"\"\n\"\"\"")})
+  for (const std::string& text :
+       {every_byte, std::string("\""), std::string("a\"\"\"\"b\"\"\n\"\"\"")})
     for (bool multiline : {false, true}) {
       const toml::value doc = parse_toml("s = " + toml_string(text, multiline));
       EXPECT_EQ(toml::find<std::string>(doc, "s"), text) << toml_string(text, multiline);

@@ -161,7 +161,8 @@ TEST_F(ParaviewFields, StepAndTimeAreFieldDataOfEveryGrid) {
     SCOPED_TRACE(k);
     const std::string name = "<Grid Name=\"snap_00000" + std::to_string(k) + "\"";
     ASSERT_NE(xmf.find(name), std::string::npos);
-    const std::string grid = xmf.substr(xmf.find(name), xmf.find("</Grid>", xmf.find(name)) - xmf.find(name));
+    const std::string grid =
+        xmf.substr(xmf.find(name), xmf.find("</Grid>", xmf.find(name)) - xmf.find(name));
     H5 file(H5Fopen(snapshot(k).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
     EXPECT_EQ(std::stoll(field_data(grid, "step")),
               root_attribute<long long>(file, "step", H5T_NATIVE_LLONG));
@@ -170,8 +171,9 @@ TEST_F(ParaviewFields, StepAndTimeAreFieldDataOfEveryGrid) {
     // Vectors are declared as such, with three components per particle.
     EXPECT_NE(grid.find("<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"),
               std::string::npos);
-    EXPECT_NE(grid.find("<Attribute Name=\"acceleration\" AttributeType=\"Vector\" Center=\"Node\">"),
-              std::string::npos);
+    EXPECT_NE(
+        grid.find("<Attribute Name=\"acceleration\" AttributeType=\"Vector\" Center=\"Node\">"),
+        std::string::npos);
   }
 }
 

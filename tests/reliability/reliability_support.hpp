@@ -30,7 +30,6 @@ inline Scene small_dam_break(const std::vector<std::string>& extra = {}) {
   return read_scene(case_path("dam_break.toml"), overrides);
 }
 
-
 // Fields whose bits differ (same order: element i against element i), at most `report` named.
 inline std::size_t count_bitwise_differences(const ParticleState<Kokkos::HostSpace>& a,
                                              const ParticleState<Kokkos::HostSpace>& b,

@@ -21,8 +21,7 @@ using HostState = ParticleState<Kokkos::HostSpace>;
 
 template <class ExecSpace>
 class CheckpointRestartTest : public ::testing::Test {};
-TYPED_TEST_SUITE(CheckpointRestartTest, capsph::testing::Backends,
-                 capsph::testing::BackendName);
+TYPED_TEST_SUITE(CheckpointRestartTest, capsph::testing::Backends, capsph::testing::BackendName);
 
 struct Finished {
   HostState state;
@@ -47,7 +46,9 @@ TYPED_TEST(CheckpointRestartTest, RestartedRunIsBitwiseTheUninterruptedOne) {
   const long n = 80;
   const std::vector<long> ks{37, 40, 43};
   TempDir dir;
-  auto path_for = [&dir](long k) { return dir.path() / ("checkpoint_" + std::to_string(k) + ".h5"); };
+  auto path_for = [&dir](long k) {
+    return dir.path() / ("checkpoint_" + std::to_string(k) + ".h5");
+  };
 
   // One uninterrupted run that leaves a checkpoint file at every k on its way.
   Simulation<TypeParam> uninterrupted(scene, build_particles(scene));
@@ -81,7 +82,8 @@ TYPED_TEST(CheckpointRestartTest, RestartedRunIsBitwiseTheUninterruptedOne) {
   }
   // The run must have moved: a frozen state would compare equal trivially.
   double speed = 0;
-  for (std::size_t i = 0; i < reference.state.size(); ++i) speed += std::fabs(reference.state.vy(i));
+  for (std::size_t i = 0; i < reference.state.size(); ++i)
+    speed += std::fabs(reference.state.vy(i));
   EXPECT_GT(speed, 0);
 }
 

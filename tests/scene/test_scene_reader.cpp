@@ -486,9 +486,9 @@ TEST(SceneReader, DescriptionReadsBackToTheSameScene) {
   const Scene minimal = parse_scene(minimal_scene, "minimal.toml");
   const std::string described = describe_scene(minimal);
   // Defaults are spelled out.
-  for (const char* line : {"h_over_spacing = 1.3", "kernel = \"gaussian\"",
-                           "safety = 1.0", "max_steps = -1", "eos_exponent = 7.0",
-                           "density_summation = \"all\"", "velocity = [0.0, 0.0]"})
+  for (const char* line :
+       {"h_over_spacing = 1.3", "kernel = \"gaussian\"", "safety = 1.0", "max_steps = -1",
+        "eos_exponent = 7.0", "density_summation = \"all\"", "velocity = [0.0, 0.0]"})
     EXPECT_NE(described.find(line), std::string::npos) << line << "\n" << described;
   expect_same_scene(minimal, parse_scene(described, "minimal.toml"));
 }
@@ -523,8 +523,8 @@ TEST(SceneReader, DescriptionRecordsTheEffectiveWallPhysics) {
   EXPECT_TRUE(e.repulsive_wall.enabled);  // the guard
   EXPECT_EQ(e.interfacial.form, InterfacialForm::smooth);
   const std::string described = describe_scene(e);
-  for (const char* line : {"model = \"extrapolated\"", "density_summation = \"all\"",
-                           "form = \"smooth\""})
+  for (const char* line :
+       {"model = \"extrapolated\"", "density_summation = \"all\"", "form = \"smooth\""})
     EXPECT_NE(described.find(line), std::string::npos) << line << "\n" << described;
   expect_same_scene(e, parse_scene(described, "extrapolated.toml"));
 }

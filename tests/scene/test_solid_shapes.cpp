@@ -370,8 +370,9 @@ TEST(SolidShapes, CircleFileIsReadAndDescribedInline) {
 
 TEST(SolidShapes, ShapeAndProbeKeysReadBackFromTheDescription) {
   const std::string text = scene_text(
-      solid("wedge", "shape = \"polygon\"\nfill = \"lattice\"\n"
-                     "vertices = [[0.0, 0.0], [0.1, 0.3], [0.3, 0.0], [0.0, 0.0]]\n") +
+      solid("wedge",
+            "shape = \"polygon\"\nfill = \"lattice\"\n"
+            "vertices = [[0.0, 0.0], [0.1, 0.3], [0.3, 0.0], [0.0, 0.0]]\n") +
       solid("shell", "shape = \"circles\"\ncircles = [[0.6, 0.6, 0.1]]\nlayers = 2\n") +
       "[[block]]\nname = \"pool\"\nmaterial = \"water\"\nmin = [-0.5, -0.5]\n"
       "max = [-0.1, -0.1]\naround_solids = true\n"

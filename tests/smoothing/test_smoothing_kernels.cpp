@@ -94,10 +94,10 @@ void check_lattice_moments(double loss) {
     // On a lattice site and at off-lattice points (where the first moment need not vanish).
     for (auto p : {std::pair<double, double>{0, 0}, {0.3, 0.2}, {0.5, 0.5}, {0.13, 0.41}}) {
       double m0 = 0, m1x = 0, m1y = 0;
-      Kokkos::parallel_reduce(Kokkos::RangePolicy<ExecSpace>(0, points),
-                              LatticeMoments<Kernel, ExecSpace>{w, L0, p.first * L0,
-                                                                p.second * L0, half},
-                              m0, m1x, m1y);
+      Kokkos::parallel_reduce(
+          Kokkos::RangePolicy<ExecSpace>(0, points),
+          LatticeMoments<Kernel, ExecSpace>{w, L0, p.first * L0, p.second * L0, half}, m0, m1x,
+          m1y);
       if (p.first == 0 && p.second == 0)
         std::printf("%-12s h/L0 %.1f: |sum W - 1| = %.3e (bound %.3e), |first moment| bound %.3e\n",
                     Kernel::name, ratio, std::fabs(m0 - 1), bound0, bound1);
@@ -138,9 +138,9 @@ struct GradientPair {
     const double rx = r(k, 0), ry = r(k, 1);
     const double fi = w.gradient_factor(math::sqrt(rx * rx + ry * ry));
     const double fj = w.gradient_factor(math::sqrt((-rx) * (-rx) + (-ry) * (-ry)));
-    out(k, 0) = rx * fi;       // grad_i W_ij
+    out(k, 0) = rx * fi;  // grad_i W_ij
     out(k, 1) = ry * fi;
-    out(k, 2) = (-rx) * fj;    // grad_j W_ji
+    out(k, 2) = (-rx) * fj;  // grad_j W_ji
     out(k, 3) = (-ry) * fj;
   }
 };
@@ -160,7 +160,8 @@ void check_gradient() {
     rh(k, 1) = u(rng);
   }
   Kokkos::deep_copy(r, rh);
-  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n), GradientPair<Kernel, Space>{w, out, r});
+  Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n),
+                       GradientPair<Kernel, Space>{w, out, r});
   auto oh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), out);
   double max_slope = 0;
   for (double q = 0; q < Kernel::support_factor; q += 1e-3)

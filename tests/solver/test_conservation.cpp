@@ -77,7 +77,8 @@ TYPED_TEST(ConservationTest, LeapfrogIsReversible) {
   for (int k = 0; k < steps; ++k) sim.step();
   auto back = sim.host_state();
   std::map<int, std::pair<double, double>> start;
-  for (std::size_t i = 0; i < initial.size(); ++i) start[initial.id(i)] = {initial.x(i), initial.y(i)};
+  for (std::size_t i = 0; i < initial.size(); ++i)
+    start[initial.id(i)] = {initial.x(i), initial.y(i)};
   double worst = 0;
   for (std::size_t i = 0; i < back.size(); ++i) {
     const auto& p = start.at(back.id(i));

@@ -25,10 +25,10 @@ TYPED_TEST_SUITE(DeterminismTest, capsph::testing::Backends, capsph::testing::Ba
 template <class ExecSpace>
 ParticleState<Kokkos::HostSpace> run_dam_break(int steps, const char* precision = "double") {
   // A coarse dam break: splashing flow with walls, adaptive dt and periodic reordering.
-  Scene scene = read_scene(capsph::testing::case_path("dam_break.toml"),
-                           {"discretisation.spacing=0.05", "domain.min=[-0.2, -0.2]",
-                            "domain.max=[4.2, 5.0]",
-                            std::string("discretisation.precision=\"") + precision + "\""});
+  Scene scene =
+      read_scene(capsph::testing::case_path("dam_break.toml"),
+                 {"discretisation.spacing=0.05", "domain.min=[-0.2, -0.2]", "domain.max=[4.2, 5.0]",
+                  std::string("discretisation.precision=\"") + precision + "\""});
   Simulation<ExecSpace> sim(scene, build_particles(scene));
   for (int k = 0; k < steps; ++k) sim.step();
   ParticleState<Kokkos::HostSpace> copy;

@@ -27,10 +27,10 @@ TYPED_TEST_SUITE(HydrostaticTest, capsph::testing::Backends, capsph::testing::Ba
 template <class ExecSpace>
 void check_hydrostatic_pressure(const std::string& precision) {
   // The case at half its resolution (20 x 20 fluid particles) keeps the test to seconds.
-  Scene scene = read_scene(capsph::testing::case_path("hydrostatic_tank.toml"),
-                           {"discretisation.spacing=0.01", "domain.min=[-0.07, -0.07]",
-                            "domain.max=[0.47, 0.6]",
-                            "discretisation.precision=\"" + precision + "\""});
+  Scene scene =
+      read_scene(capsph::testing::case_path("hydrostatic_tank.toml"),
+                 {"discretisation.spacing=0.01", "domain.min=[-0.07, -0.07]",
+                  "domain.max=[0.47, 0.6]", "discretisation.precision=\"" + precision + "\""});
   auto initial = build_particles(scene);
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   for (std::size_t i = 0; i < initial.size(); ++i)
@@ -78,15 +78,18 @@ void check_hydrostatic_pressure(const std::string& precision) {
   EXPECT_NEAR(H, filled, L0);
   for (const auto& [y, p] : bands) {
     const double exact = rho0 * g * (H - y);
-    std::printf("hydrostatic (%s) band y = %.3f m: p = %.1f Pa, rho0 g (H - y) = %.1f Pa (%+.2f %%)\n",
-                precision.c_str(), y, p, exact, 100 * (p - exact) / exact);
+    std::printf(
+        "hydrostatic (%s) band y = %.3f m: p = %.1f Pa, rho0 g (H - y) = %.1f Pa (%+.2f %%)\n",
+        precision.c_str(), y, p, exact, 100 * (p - exact) / exact);
     EXPECT_LT(std::fabs(p - exact), 0.02 * exact) << "band at y = " << y;
   }
   std::printf("hydrostatic: fitted H = %.4f m (mass fills %.4f m), %zu bands, %ld steps\n", H,
               filled, bands.size(), sim.steps());
 }
 
-TYPED_TEST(HydrostaticTest, PressureMatchesRhoGDepth) { check_hydrostatic_pressure<TypeParam>("double"); }
+TYPED_TEST(HydrostaticTest, PressureMatchesRhoGDepth) {
+  check_hydrostatic_pressure<TypeParam>("double");
+}
 
 // Mixed and float precision (pair sums in float; in float also the stored state) must meet the
 // same analytic answer with the same tolerance: float's 6e-8 relative rounding of 0.3 m

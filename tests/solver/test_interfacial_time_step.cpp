@@ -46,8 +46,10 @@ material = "solid"
 min = [0, -3e-4]
 max = [1e-3, 0]
 [interfacial_viscosity]
-form = ")" + form + R"("
-eta = )" + std::to_string(eta) + R"(
+form = ")" +
+         form + R"("
+eta = )" +
+         std::to_string(eta) + R"(
 cutoff = 1e-4
 )";
 }

@@ -24,9 +24,9 @@ class NoAllocationTest : public ::testing::Test {};
 TYPED_TEST_SUITE(NoAllocationTest, capsph::testing::Backends, capsph::testing::BackendName);
 
 TYPED_TEST(NoAllocationTest, StepsAllocateNothing) {
-  Scene scene = read_scene(capsph::testing::case_path("dam_break.toml"),
-                           {"discretisation.spacing=0.05", "domain.min=[-0.2, -0.2]",
-                            "domain.max=[4.2, 5.0]"});
+  Scene scene = read_scene(
+      capsph::testing::case_path("dam_break.toml"),
+      {"discretisation.spacing=0.05", "domain.min=[-0.2, -0.2]", "domain.max=[4.2, 5.0]"});
   Simulation<TypeParam> sim(scene, build_particles(scene));
   for (int k = 0; k < 20; ++k) sim.step();  // warm up: buffers sized
   allocations = 0;

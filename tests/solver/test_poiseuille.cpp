@@ -1,7 +1,8 @@
 // Start-up Poiseuille flow between plates (Morris, Fox & Zhu 1997; docs/method.md section 8):
 // plates at y = 0 and y = L, periodic in x, body force F along x, fluid at rest at t = 0:
 //   u(y,t) = F/(2 nu) y (L - y)
-//            - sum_n 4 F L^2 / (nu pi^3 (2n+1)^3) sin((2n+1) pi y / L) exp(-(2n+1)^2 pi^2 nu t / L^2)
+//            - sum_n 4 F L^2 / (nu pi^3 (2n+1)^3) sin((2n+1) pi y / L) exp(-(2n+1)^2 pi^2 nu t /
+//            L^2)
 // The tolerance, 2 % of the steady centre-line speed u_max = F L^2 / (8 nu), is the issue's;
 // Morris reports errors below 1 % at this resolution.
 #include "scene/particle_builder.hpp"

@@ -1,6 +1,7 @@
-// Branching a run off another run's state (solver/start_from.hpp) and the contact-angle probes of the time series (solver/contact_angle_series.hpp),
-// on a short capillary tube: cases/tube_quick.toml with its column, walls and domain shortened
-// (720 particles) and the substrate set moving at 20 mm/s from 1.3e-4 s on.
+// Branching a run off another run's state (solver/start_from.hpp) and the contact-angle probes of
+// the time series (solver/contact_angle_series.hpp), on a short capillary tube:
+// cases/tube_quick.toml with its column, walls and domain shortened (720 particles) and the
+// substrate set moving at 20 mm/s from 1.3e-4 s on.
 #include "scene/particle_builder.hpp"
 #include "scene/scene_reader.hpp"
 #include "solver/contact_angle_series.hpp"
@@ -24,8 +25,8 @@ using HostState = ParticleState<Kokkos::HostSpace>;
 constexpr double t1 = 1e-4;
 
 Scene short_tube(const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> set{"domain.min=[-0.35e-3,-0.8e-3]", "domain.max=[1.55e-3,1.2e-3]",
-                               "wall.tube.min=[0.0,-0.6e-3]",   "wall.tube.max=[1.2e-3,1.0e-3]",
+  std::vector<std::string> set{"domain.min=[-0.35e-3,-0.8e-3]",  "domain.max=[1.55e-3,1.2e-3]",
+                               "wall.tube.min=[0.0,-0.6e-3]",    "wall.tube.max=[1.2e-3,1.0e-3]",
                                "block.column.max=[1.2e-3,4e-4]", "motion[0].velocity=[0.0,0.02]",
                                "motion[0].start=1.3e-4"};
   set.insert(set.end(), extra.begin(), extra.end());
@@ -65,8 +66,8 @@ TYPED_TEST(StartFromTest, BranchIsTheUninterruptedRunBitForBit) {
   ASSERT_EQ(a.size(), b.size());
   long differing = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
-    differing += a.id(i) != b.id(i) || a.x(i) != b.x(i) || a.y(i) != b.y(i) ||
-                 a.vx(i) != b.vx(i) || a.vy(i) != b.vy(i) || a.rho(i) != b.rho(i);
+    differing += a.id(i) != b.id(i) || a.x(i) != b.x(i) || a.y(i) != b.y(i) || a.vx(i) != b.vx(i) ||
+                 a.vy(i) != b.vy(i) || a.rho(i) != b.rho(i);
   EXPECT_EQ(differing, 0);
 }
 
@@ -90,8 +91,8 @@ TYPED_TEST(StartFromTest, ProbesReadTheInitialRightAngle) {
   EXPECT_GT(row[7], 0);
   EXPECT_NEAR(row[0], 90.0, 1.0);
   EXPECT_NEAR(row[0], row[4], 1e-4);
-  EXPECT_NEAR(row[1], 0.0, 1e-12);      // the left triple line lies on the left wall, x = 0
-  EXPECT_NEAR(row[5], 1.2e-3, 1e-12);   // the right one on x = 1.2 mm
+  EXPECT_NEAR(row[1], 0.0, 1e-12);     // the left triple line lies on the left wall, x = 0
+  EXPECT_NEAR(row[5], 1.2e-3, 1e-12);  // the right one on x = 1.2 mm
   EXPECT_NEAR(row[2], 4e-4, 0.5 * scene.spacing);  // at the column's top
 }
 

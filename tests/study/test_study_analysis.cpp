@@ -34,9 +34,9 @@ StudyConfig config() {
 // 7th row unmeasured (fit_points 0, garbage values).
 SeriesTable synthetic(const StudyRun& run, double theta_s, double theta_d, double tau,
                       double line_speed) {
-  std::vector<std::string> names{"time",        "theta_left",      "contact_y_left",
-                                 "fit_points_left", "theta_right", "contact_y_right",
-                                 "fit_points_right"};
+  std::vector<std::string> names{
+      "time",        "theta_left",      "contact_y_left",  "fit_points_left",
+      "theta_right", "contact_y_right", "fit_points_right"};
   std::vector<std::vector<double>> cols(names.size());
   for (int i = 0; i * 1e-5 <= run.end + 1e-12; ++i) {
     const double t = i * 1e-5;
@@ -44,8 +44,9 @@ SeriesTable synthetic(const StudyRun& run, double theta_s, double theta_d, doubl
     const double theta = theta_d + (theta_s - theta_d) * std::exp(-moving / tau);
     const double y = 1e-3 + line_speed * moving;
     const bool bad = i % 7 == 3;
-    const std::vector<double> row{t, bad ? 0 : theta + 1, bad ? 0 : y, bad ? 0.0 : 20.0,
-                                  bad ? 180 : theta - 1, bad ? 5 : y, 20};
+    const std::vector<double> row{
+        t, bad ? 0 : theta + 1, bad ? 0 : y, bad ? 0.0 : 20.0, bad ? 180 : theta - 1, bad ? 5 : y,
+        20};
     for (std::size_t k = 0; k < row.size(); ++k) cols[k].push_back(row[k]);
   }
   return SeriesTable("synthetic.csv", names, cols);
@@ -229,8 +230,8 @@ TEST(StudyAnalysis, SlipLengthFromTheProfileColumns) {
   SeriesTable base = synthetic(run, 65, 75, 1e-3, 2e-3);
   std::vector<std::string> names;
   std::vector<std::vector<double>> cols;
-  for (const char* n : {"time", "theta_left", "contact_y_left", "fit_points_left",
-                               "theta_right", "contact_y_right", "fit_points_right"}) {
+  for (const char* n : {"time", "theta_left", "contact_y_left", "fit_points_left", "theta_right",
+                        "contact_y_right", "fit_points_right"}) {
     names.push_back(n);
     cols.push_back(base.column(n));
   }

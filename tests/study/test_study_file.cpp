@@ -56,8 +56,7 @@ std::string replace(std::string text, const std::string& from, const std::string
 
 TEST(StudyFile, ValidFileWithDefaults) {
   capsph::testing::TempDir dir;
-  const std::string file =
-      write(dir, valid + "[study.quasi_static]\nspeed = 2e-4\nhold = 0.01\n");
+  const std::string file = write(dir, valid + "[study.quasi_static]\nspeed = 2e-4\nhold = 0.01\n");
   const StudyConfig c = read_study_file(file);
   EXPECT_EQ(c.name, "tube_test");
   EXPECT_EQ(c.scene, (dir.path().parent_path() / "cases/tube.toml").lexically_normal().string());
@@ -83,24 +82,32 @@ TEST(StudyFile, ValidFileWithDefaults) {
 TEST(StudyFile, MissingKey) {
   std::string path;
   const std::string e = error_of(replace(valid, "travel = 2e-4\n", ""), &path);
-  EXPECT_EQ(e, path + ":1: key 'study.travel': missing required key in [study]; expected a positive number (m)") << e;
+  EXPECT_EQ(
+      e,
+      path +
+          ":1: key 'study.travel': missing required key in [study]; expected a positive number (m)")
+      << e;
 }
 
 TEST(StudyFile, WrongType) {
   std::string path;
   const std::string e = error_of(replace(valid, "viscosity = 0.1", "viscosity = \"thick\""), &path);
   EXPECT_NE(e.find(path + ":5: key 'study.viscosity': expected a positive number"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
   const std::string b = error_of(replace(valid, "[true, false]", "[true, 1]"), &path);
   EXPECT_NE(b.find(path + ":12: key 'study.interfacial[1]': expected true or false"),
-            std::string::npos) << b;
+            std::string::npos)
+      << b;
 }
 
 TEST(StudyFile, NegativeSpeed) {
   std::string path;
   const std::string e = error_of(replace(valid, "6e-3", "-6e-3"), &path);
-  EXPECT_NE(e.find(path + ":8: key 'study.speeds[1]': expected a positive number (m/s), got -0.006"),
-            std::string::npos) << e;
+  EXPECT_NE(
+      e.find(path + ":8: key 'study.speeds[1]': expected a positive number (m/s), got -0.006"),
+      std::string::npos)
+      << e;
 }
 
 TEST(StudyFile, UnknownDirection) {
@@ -108,7 +115,8 @@ TEST(StudyFile, UnknownDirection) {
   const std::string e = error_of(replace(valid, "\"receding\"", "\"sideways\""), &path);
   EXPECT_NE(e.find(path + ":11: key 'study.directions': expected an array of distinct strings, "
                           "each \"advancing\" or \"receding\", but element 1 is"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
 }
 
 TEST(StudyFile, UnknownKeyAndBadTables) {
@@ -118,21 +126,24 @@ TEST(StudyFile, UnknownKeyAndBadTables) {
   EXPECT_NE(e.find("did you mean 'travel'?"), std::string::npos) << e;
   const std::string w = error_of(valid + "[study.steady]\nwindow = 0.5\n", &path);
   EXPECT_NE(w.find(path + ":14: key 'study.steady.window': moved: [study] window = SECONDS"),
-            std::string::npos) << w;
+            std::string::npos)
+      << w;
   // The protocol of docs/study.md: no cap on a run's length, the quasi-static travel is the
   // study's.
-  const std::string cap = error_of(replace(valid, "window =", "max_move_time = 0.01\nwindow ="),
-                                   &path);
+  const std::string cap =
+      error_of(replace(valid, "window =", "max_move_time = 0.01\nwindow ="), &path);
   EXPECT_NE(cap.find(path + ":10: key 'study.max_move_time': removed: every run moves"),
-            std::string::npos) << cap;
+            std::string::npos)
+      << cap;
   const std::string qs =
       error_of(valid + "[study.quasi_static]\nspeed = 2e-4\ntravel = 2e-5\nhold = 0.01\n", &path);
   EXPECT_NE(qs.find(path + ":15: key 'study.quasi_static.travel': removed"), std::string::npos)
       << qs;
-  const std::string set = error_of(replace(valid, "window =", "set = [\"time.safety\"]\nwindow ="),
-                                   &path);
+  const std::string set =
+      error_of(replace(valid, "window =", "set = [\"time.safety\"]\nwindow ="), &path);
   EXPECT_NE(set.find(path + ":10: key 'study.set[0]': expected a \"key=value\" override"),
-            std::string::npos) << set;
+            std::string::npos)
+      << set;
   const std::string none = error_of("[scene]\nname = \"x\"\n", &path);
   EXPECT_NE(none.find(path), std::string::npos) << none;
   EXPECT_NE(none.find("scene"), std::string::npos) << none;
@@ -149,7 +160,8 @@ TEST(StudyFile, ThetaDWindowsAreWholeLatticePeriods) {
   capsph::testing::TempDir dir;
   const std::string path = write(dir, R"([study]
 name = "periods"
-scene = ")" + capsph::testing::repository_path("tests/study/smoke_scene.toml") + R"("
+scene = ")" + capsph::testing::repository_path("tests/study/smoke_scene.toml") +
+                                          R"("
 probes = ["left", "right"]
 viscosity = 0.1
 surface_tension = 0.073

@@ -24,8 +24,8 @@ TEST(StudyLauncher, ExitCodesSignalsAndLogs) {
       shell(dir, "killed", "kill -TERM $$"),
   };
   int finished = 0;
-  const auto r = launch_children(jobs, 2, "/bin/sh", nullptr,
-                                 [&](const capsph::ChildOutcome&) { ++finished; }, nullptr);
+  const auto r = launch_children(
+      jobs, 2, "/bin/sh", nullptr, [&](const capsph::ChildOutcome&) { ++finished; }, nullptr);
   ASSERT_EQ(r.outcomes.size(), 3u);
   EXPECT_EQ(finished, 3);
   EXPECT_TRUE(r.outcomes[0].succeeded());
@@ -54,8 +54,8 @@ TEST(StudyLauncher, StopStartsNothingMoreAndMissingProgramIsReported) {
   EXPECT_TRUE(stopped.stopped);
   EXPECT_FALSE(stopped.outcomes[0].started);
   EXPECT_FALSE(stopped.outcomes[1].started);
-  const auto missing = launch_children({jobs[0]}, 1, "/nonexistent/program", nullptr, nullptr,
-                                       nullptr);
+  const auto missing =
+      launch_children({jobs[0]}, 1, "/nonexistent/program", nullptr, nullptr, nullptr);
   // posix_spawn reports a failed exec either as an error or as a child exiting 127.
   const auto& o = missing.outcomes[0];
   EXPECT_FALSE(o.succeeded());

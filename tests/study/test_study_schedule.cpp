@@ -13,7 +13,8 @@ using namespace capsph;
 
 double makespan(const std::vector<double>& costs, const std::vector<int>& rank_of, int ranks) {
   std::vector<double> load(static_cast<std::size_t>(ranks), 0.0);
-  for (std::size_t i = 0; i < costs.size(); ++i) load[static_cast<std::size_t>(rank_of[i])] += costs[i];
+  for (std::size_t i = 0; i < costs.size(); ++i)
+    load[static_cast<std::size_t>(rank_of[i])] += costs[i];
   return *std::max_element(load.begin(), load.end());
 }
 

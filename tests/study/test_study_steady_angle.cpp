@@ -94,9 +94,8 @@ Signal sample_between(double dt, double end, F f) {
 // period sum the sine to zero): steady, at 65.
 TEST(StudySteadyAngle, WholePeriodsAverageAStickSlipOscillation) {
   const double period = 5e-3, pi = 3.14159265358979323846;
-  const Signal s = sample_between(period / 50, 0.05, [&](double t) {
-    return 65 + 1.3 * std::sin(2 * pi * t / period);
-  });
+  const Signal s = sample_between(
+      period / 50, 0.05, [&](double t) { return 65 + 1.3 * std::sin(2 * pi * t / period); });
   const double end = 8 * period;
   const auto plain = window_statistics(s.t, s.theta, end - 2 * period, end, 1.0);
   EXPECT_LT(plain.trend_change, -1.1);
@@ -115,9 +114,8 @@ TEST(StudySteadyAngle, WholePeriodsAverageAStickSlipOscillation) {
 // of 1.
 TEST(StudySteadyAngle, WholePeriodsStillSeeADrift) {
   const double period = 2e-3, pi = 3.14159265358979323846, k = 1.5 / (3 * period);
-  const Signal s = sample_between(period / 40, 0.02, [&](double t) {
-    return 60 + k * t + std::sin(2 * pi * t / period);
-  });
+  const Signal s = sample_between(
+      period / 40, 0.02, [&](double t) { return 60 + k * t + std::sin(2 * pi * t / period); });
   const auto w = capsph::periodic_window_statistics(s.t, s.theta, 9 * period, period, 3, 1.0);
   EXPECT_NEAR(w.trend_change, 1.5, 1e-9);
   EXPECT_FALSE(w.steady);

@@ -18,8 +18,7 @@ namespace capsph::testing {
 // Whether an execution space runs on the host. The host backends run the symmetric row sweeps,
 // a GPU the gathers (kernels/forces/force_stage.hpp: sweeps_symmetric_pairs).
 template <class ExecSpace>
-constexpr bool runs_on_host =
-    std::is_same_v<typename ExecSpace::memory_space, Kokkos::HostSpace>;
+constexpr bool runs_on_host = std::is_same_v<typename ExecSpace::memory_space, Kokkos::HostSpace>;
 
 // The backend whose results ExecSpace's equal bit for bit, for the tests that compare so:
 // Serial for the host backends, which run the same compiled loops in the same order on every
@@ -32,13 +31,12 @@ using BitwiseReference = std::conditional_t<runs_on_host<ExecSpace>, Kokkos::Ser
 
 namespace detail {
 #define CAPSPH_TEST_SPACE_TUPLE(Space) std::tuple<Space>{},
-using AllSpaces = decltype(std::tuple_cat(
-    CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_TEST_SPACE_TUPLE) std::tuple<>{}));
+using AllSpaces = decltype(std::tuple_cat(CAPSPH_FOR_EACH_EXECUTION_SPACE(CAPSPH_TEST_SPACE_TUPLE)
+                                              std::tuple<>{}));
 #undef CAPSPH_TEST_SPACE_TUPLE
 template <class... Spaces>
-auto host_only(std::tuple<Spaces...>)
-    -> decltype(std::tuple_cat(
-        std::conditional_t<runs_on_host<Spaces>, std::tuple<Spaces>, std::tuple<>>{}...));
+auto host_only(std::tuple<Spaces...>) -> decltype(std::tuple_cat(
+    std::conditional_t<runs_on_host<Spaces>, std::tuple<Spaces>, std::tuple<>>{}...));
 template <class... Spaces>
 ::testing::Types<Spaces...> as_types(std::tuple<Spaces...>);
 }  // namespace detail

@@ -10,8 +10,6 @@ inline std::string repository_path(const std::string& relative) {
   return (root / relative).string();
 }
 
-inline std::string case_path(const std::string& name) {
-  return repository_path("cases/" + name);
-}
+inline std::string case_path(const std::string& name) { return repository_path("cases/" + name); }
 
 }  // namespace capsph::testing

@@ -22,7 +22,8 @@ const std::vector<std::string> overrides{"time.end=0.001", "output.snapshot_inte
 
 std::string toml_string(const std::string& s) {
   std::string out = "\"";
-  for (char c : s) out += c == '\n' ? std::string("\\n") : c == '"' ? std::string("\\\"") : std::string(1, c);
+  for (char c : s)
+    out += c == '\n' ? std::string("\\n") : c == '"' ? std::string("\\\"") : std::string(1, c);
   return out + "\"";
 }
 
@@ -31,29 +32,41 @@ std::string toml_string(const std::string& s) {
 std::string table_text(int revision, std::string model = "") {
   const std::string scene = capsph::testing::case_path("sessile_drop.toml");
   if (model.empty()) model = describe_scene(read_scene(scene, overrides));
-  std::string t = "[table]\nformat_version = 1\n\n[[problem]]\nname = \"tube_theta_d\"\n"
-                  "title = \"dynamic angle\"\nquantity = \"theta_d\"\nunit = \"deg\"\n"
-                  "reference = 67.1\nreference_source = \"L0=25um\"\n"
-                  "scene = " + toml_string(scene) + "\n"
-                  "overrides = [\"time.end=0.001\", \"output.snapshot_interval=0\"]\n"
-                  "model = " + toml_string(model) + "\n"
-                  "code_version = \"0.1.0\"\ngit_description = \"abc1234\"\n"
-                  "physics_revision = " + std::to_string(revision) + "\n";
-  struct Row { const char* label; const char* knob; const char* status; double abs, cpu; bool comp; };
+  std::string t =
+      "[table]\nformat_version = 1\n\n[[problem]]\nname = \"tube_theta_d\"\n"
+      "title = \"dynamic angle\"\nquantity = \"theta_d\"\nunit = \"deg\"\n"
+      "reference = 67.1\nreference_source = \"L0=25um\"\n"
+      "scene = " +
+      toml_string(scene) +
+      "\n"
+      "overrides = [\"time.end=0.001\", \"output.snapshot_interval=0\"]\n"
+      "model = " +
+      toml_string(model) +
+      "\n"
+      "code_version = \"0.1.0\"\ngit_description = \"abc1234\"\n"
+      "physics_revision = " +
+      std::to_string(revision) + "\n";
+  struct Row {
+    const char* label;
+    const char* knob;
+    const char* status;
+    double abs, cpu;
+    bool comp;
+  };
   const Row rows[] = {
       {"default", "default", "ok", 2.43, 28.4, false},
       {"safety=2", "safety", "ok", 2.43, 14.9, false},
       {"range_over_L0=7", "range_over_L0", "ok", 0.21, 31.8, false},
       {"h_over_L0=1.6", "h_over_L0", "ok", 0.54, 27.1, true},
       {"kernel=cubic_spline", "kernel", "not steady", 0.01, 5.0, false},  // never chosen
-      {"L0=25um", "L0", "ok", 0.0, 207.0, false},                          // the reference
+      {"L0=25um", "L0", "ok", 0.0, 207.0, false},                         // the reference
   };
   for (const Row& r : rows)
     t += "\n[[problem.setting]]\nlabel = \"" + std::string(r.label) + "\"\nknob = \"" + r.knob +
          "\"\nstatus = \"" + r.status + "\"\nmeasured = " + std::to_string(67.1 + r.abs) +
-         "\nerror_abs = " + std::to_string(r.abs) + "\nerror_rel = " + std::to_string(r.abs / 67.1) +
-         "\ncpu_s = " + std::to_string(r.cpu) + "\ncompensation = " + (r.comp ? "true" : "false") +
-         "\nset = [\"time.safety=2.0\"]\n";
+         "\nerror_abs = " + std::to_string(r.abs) +
+         "\nerror_rel = " + std::to_string(r.abs / 67.1) + "\ncpu_s = " + std::to_string(r.cpu) +
+         "\ncompensation = " + (r.comp ? "true" : "false") + "\nset = [\"time.safety=2.0\"]\n";
   return t;
 }
 
@@ -71,8 +84,8 @@ TEST(TradeoffChoice, TheCheapestSettingMeetingTheBound) {
   capsph::testing::TempDir dir;
   const TradeoffTable t = table_from(dir, table_text(1));
   const TradeoffProblem& p = *t.find("tube_theta_d");
-  EXPECT_EQ(chosen(p, "5%")->label, "safety=2");            // 2.43 deg = 3.6 %, half the cost
-  EXPECT_EQ(chosen(p, "1%")->label, "h_over_L0=1.6");       // 0.8 %, cheaper than range 7
+  EXPECT_EQ(chosen(p, "5%")->label, "safety=2");              // 2.43 deg = 3.6 %, half the cost
+  EXPECT_EQ(chosen(p, "1%")->label, "h_over_L0=1.6");         // 0.8 %, cheaper than range 7
   EXPECT_EQ(chosen(p, "0.25deg")->label, "range_over_L0=7");  // 0.21 deg; 1.6 is 0.54
   EXPECT_EQ(chosen(p, "0.6 deg")->label, "h_over_L0=1.6");
   // A compensation is chosen only with the honest alternative named beside it.
@@ -85,7 +98,8 @@ TEST(TradeoffChoice, TheCheapestSettingMeetingTheBound) {
 TEST(TradeoffChoice, AnUnmeetableBoundNamesTheMostAccurateSetting) {
   capsph::testing::TempDir dir;
   const TradeoffTable t = table_from(dir, table_text(1));
-  const SettingChoice c = choose_setting(*t.find("tube_theta_d"), {"ok"}, parse_error_target("0.1%"));
+  const SettingChoice c =
+      choose_setting(*t.find("tube_theta_d"), {"ok"}, parse_error_target("0.1%"));
   EXPECT_EQ(c.chosen, nullptr);  // the reference's 0 and the not-steady 0.01 deg do not count
   ASSERT_NE(c.most_accurate, nullptr);
   EXPECT_EQ(c.most_accurate->label, "range_over_L0=7");
@@ -100,8 +114,8 @@ TEST(TradeoffChoice, StalenessNamesTheRevisionAndThePhysicsThatChanged) {
   EXPECT_NE(older[0].find("measured at physics revision 1, this capsph is at 2"), std::string::npos)
       << older[0];
   // The wall model the table was measured with differs from what the scene resolves to now.
-  std::string model = describe_scene(
-      read_scene(capsph::testing::case_path("sessile_drop.toml"), overrides));
+  std::string model =
+      describe_scene(read_scene(capsph::testing::case_path("sessile_drop.toml"), overrides));
   const std::string line = "\n[repulsive_wall]\nstrength = ";
   ASSERT_NE(model.find(line), std::string::npos);
   model.replace(model.find(line) + line.size(), 3, "9.5");
@@ -110,10 +124,10 @@ TEST(TradeoffChoice, StalenessNamesTheRevisionAndThePhysicsThatChanged) {
   EXPECT_NE(changed[0].find("in the table '[repulsive_wall] strength = 9.5"), std::string::npos)
       << changed[0];
   // Output cadences and names are not physics.
-  std::string renamed = describe_scene(
-      read_scene(capsph::testing::case_path("sessile_drop.toml"),
-                 {"time.end=0.001", "output.snapshot_interval=0", "output.series_interval=1e-3",
-                  "scene.name=other"}));
+  std::string renamed =
+      describe_scene(read_scene(capsph::testing::case_path("sessile_drop.toml"),
+                                {"time.end=0.001", "output.snapshot_interval=0",
+                                 "output.series_interval=1e-3", "scene.name=other"}));
   const auto same = staleness(*table_from(dir, table_text(1, renamed)).find("tube_theta_d"), 1);
   EXPECT_TRUE(same.empty()) << same.front();
 }
@@ -124,10 +138,8 @@ TEST(TradeoffChoice, TheWallModelIsTheWallTablesOfTheModel) {
   // The sessile case: the extrapolated wall with the Monaghan-Kajtar force as its guard
   // (cases/sessile_drop.toml), no interfacial viscosity.
   const std::string w = wall_model(*t.find("tube_theta_d"));
-  EXPECT_EQ(w.rfind("[boundary] model = \"extrapolated\", viscous = \"free_slip\"; ", 0), 0u)
-      << w;
-  EXPECT_NE(w.find("; [repulsive_wall] strength = 3.0, range = 2.25e-05"), std::string::npos)
-      << w;
+  EXPECT_EQ(w.rfind("[boundary] model = \"extrapolated\", viscous = \"free_slip\"; ", 0), 0u) << w;
+  EXPECT_NE(w.find("; [repulsive_wall] strength = 3.0, range = 2.25e-05"), std::string::npos) << w;
   EXPECT_EQ(w.find("[[wall]]"), std::string::npos) << w;
   EXPECT_EQ(w.find("interfacial"), std::string::npos) << w;
   EXPECT_EQ(w.find(';'), w.rfind(';')) << w;  // two tables

@@ -49,17 +49,16 @@ double drag(double phase, double height, double cutoff_in_spacings) {
   ParticleState<Space> s;
   deep_copy_state(s, host);
   const double cutoff = cutoff_in_spacings * L0;
-  const CellGrid grid =
-      make_cell_grid(Box{0, -6 * L0, columns * L0, 6 * L0}, cutoff, true, false);
+  const CellGrid grid = make_cell_grid(Box{0, -6 * L0, columns * L0, 6 * L0}, cutoff, true, false);
   CellList<ExecSpace> cells;
   cells.build_by_kind(grid, s);
   cells.reorder(s);  // the liquid particle first
   const InterfacialContact contact = interfacial_contact(cutoff_in_spacings);
-  gather_pairs<ExecSpace>("interfacial",
-                          SmoothInterfacialViscosity<Space>{s.x, s.y, s.vx, s.vy, s.mass, s.ax,
-                                                            s.ay, eta, cutoff, contact.count,
-                                                            contact.weight},
-                          cells.view(Segment::solid), 0, 1, false);
+  gather_pairs<ExecSpace>(
+      "interfacial",
+      SmoothInterfacialViscosity<Space>{s.x, s.y, s.vx, s.vy, s.mass, s.ax, s.ay, eta, cutoff,
+                                        contact.count, contact.weight},
+      cells.view(Segment::solid), 0, 1, false);
   const auto out = create_host_copy(s);
   for (std::size_t i = 0; i < out.size(); ++i)
     if (out.kind(i) == static_cast<int>(ParticleKind::fluid)) return out.ax(i);

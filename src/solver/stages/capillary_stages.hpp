@@ -34,11 +34,10 @@ class RepulsiveWallStage final : public ForceStage<ExecSpace> {
   RepulsiveWallStage(Real k_over_beta, Real h) : k_over_beta_(k_over_beta), h_(h) {}
   void run(const StageContext<ExecSpace>& ctx) const override {
     auto& s = ctx.state;
-    fluid_solid_pairs<ExecSpace>(
-        "capsph::repulsive_wall",
-        RepulsiveWallPairs<typename ExecSpace::memory_space, S>{k_over_beta_, h_, s.x, s.y, s.mass,
-                                                                s.ax, s.ay},
-        ctx);
+    fluid_solid_pairs<ExecSpace>("capsph::repulsive_wall",
+                                 RepulsiveWallPairs<typename ExecSpace::memory_space, S>{
+                                     k_over_beta_, h_, s.x, s.y, s.mass, s.ax, s.ay},
+                                 ctx);
   }
 
  private:
@@ -51,11 +50,10 @@ class InterfacialStage final : public ForceStage<ExecSpace> {
   InterfacialStage(Real eta, Real cutoff) : eta_(eta), cutoff_(cutoff) {}
   void run(const StageContext<ExecSpace>& ctx) const override {
     auto& s = ctx.state;
-    fluid_solid_pairs<ExecSpace>(
-        "capsph::interfacial_viscosity",
-        InterfacialDragPairs<typename ExecSpace::memory_space, S>{eta_, cutoff_, s.x, s.y, s.vx,
-                                                                  s.vy, s.mass, s.ax, s.ay},
-        ctx);
+    fluid_solid_pairs<ExecSpace>("capsph::interfacial_viscosity",
+                                 InterfacialDragPairs<typename ExecSpace::memory_space, S>{
+                                     eta_, cutoff_, s.x, s.y, s.vx, s.vy, s.mass, s.ax, s.ay},
+                                 ctx);
   }
 
  private:
@@ -69,12 +67,11 @@ class SmoothInterfacialStage final : public ForceStage<ExecSpace> {
       : eta_(eta), cutoff_(cutoff), contact_(contact) {}
   void run(const StageContext<ExecSpace>& ctx) const override {
     auto& s = ctx.state;
-    fluid_solid_pairs<ExecSpace>(
-        "capsph::smooth_interfacial_viscosity",
-        SmoothInterfacialViscosity<typename ExecSpace::memory_space>{
-            s.x, s.y, s.vx, s.vy, s.mass, s.ax, s.ay, eta_, cutoff_, contact_.count,
-            contact_.weight},
-        ctx);
+    fluid_solid_pairs<ExecSpace>("capsph::smooth_interfacial_viscosity",
+                                 SmoothInterfacialViscosity<typename ExecSpace::memory_space>{
+                                     s.x, s.y, s.vx, s.vy, s.mass, s.ax, s.ay, eta_, cutoff_,
+                                     contact_.count, contact_.weight},
+                                 ctx);
   }
 
  private:

@@ -36,7 +36,8 @@ class DensityStage final : public ForceStage<ExecSpace> {
     if (o_.solids_contribute) fluid_solid_pairs<ExecSpace>("capsph::density_walls", pairs, ctx);
     if (o_.solid_density) {
       solid_pairs<ExecSpace>("capsph::density_of_walls", pairs, ctx);
-      if (o_.solids_contribute) solid_pairs<ExecSpace>("capsph::density_of_walls", pairs, ctx, true);
+      if (o_.solids_contribute)
+        solid_pairs<ExecSpace>("capsph::density_of_walls", pairs, ctx, true);
     }
   }
 

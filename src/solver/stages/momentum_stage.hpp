@@ -13,7 +13,11 @@ class MomentumStage final : public ForceStage<ExecSpace> {
  public:
   MomentumStage(const Kernel& kernel, const Viscosity& v, const WallViscosity& wv, Real gx, Real gy,
                 bool solids_in_sums)
-      : kernel_(kernel), viscosity_(v), wall_viscosity_(wv), gx_(gx), gy_(gy),
+      : kernel_(kernel),
+        viscosity_(v),
+        wall_viscosity_(wv),
+        gx_(gx),
+        gy_(gy),
         solids_(solids_in_sums) {}
 
   void run(const StageContext<ExecSpace>& ctx) const override {
@@ -32,12 +36,12 @@ class MomentumStage final : public ForceStage<ExecSpace> {
                                p_over_rho2_, s.mass, s.ax, s.ay},
                            ctx);
     if (solids_)
-      fluid_solid_pairs<ExecSpace>("capsph::wall_forces",
-                                       MomentumPairs<Kernel, WallViscosity, Space, S>{
-                                       kernel_, bind_to_state(wall_viscosity_, s), ctx.partners,
-                                       s.x, s.y, s.vx, s.vy, s.rho, p_over_rho2_, s.mass, s.ax,
-                                       s.ay},
-                                   ctx);
+      fluid_solid_pairs<ExecSpace>(
+          "capsph::wall_forces",
+          MomentumPairs<Kernel, WallViscosity, Space, S>{kernel_, bind_to_state(wall_viscosity_, s),
+                                                         ctx.partners, s.x, s.y, s.vx, s.vy, s.rho,
+                                                         p_over_rho2_, s.mass, s.ax, s.ay},
+          ctx);
   }
 
  private:
