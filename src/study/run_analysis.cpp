@@ -128,14 +128,7 @@ RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
 double mean_probe_angle(const SeriesTable& series, const std::vector<std::string>& probes,
                         double begin, double end) {
   const ProbeSeries s = probe_series(series, probes);
-  double sum = 0;
-  int n = 0;
-  for (std::size_t i = 0; i < s.time.size(); ++i)
-    if (s.time[i] >= begin && s.time[i] <= end) {
-      sum += s.theta[i];
-      ++n;
-    }
-  return n ? sum / n : std::nan("");
+  return window_statistics(s.time, s.theta, begin, end, 0).mean;  // NaN without a row
 }
 
 RelaxedAngle analyse_relaxation(const SeriesTable& series, const StudyConfig& config) {

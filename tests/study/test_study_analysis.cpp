@@ -86,24 +86,36 @@ TEST(StudyAnalysis, MissingProbeColumnIsNotMeasured) {
   EXPECT_NE(m.note.find("no column 'theta_top'"), std::string::npos) << m.note;
 }
 
-TEST(StudyAnalysis, FitRecoversAKnownLawFromRunResults) {
-  // Advancing: theta_d > theta_s, cos theta_d = cos theta_s - A Ca^B exactly.
-  const StudyConfig c = config();
-  const double A = 0.9, B = 0.5, theta_s = 65;
+// A quasi-static run holding theta_s, then one steady advancing run per Ca whose theta_d follows
+// cos theta_d = cos theta_s - A Ca^B exactly, plus creep(k) for the k-th run (its rest drift).
+template <class Creep>
+std::vector<StudyRunResult> runs_on_the_law(const StudyConfig& c, double A, double B,
+                                            double theta_s, const std::vector<double>& cas,
+                                            Creep creep) {
   std::vector<StudyRunResult> results;
   StudyRunResult qs;
   qs.run.quasi_static = true;
   qs.measured.measured = true;
   qs.measured.theta_end.mean = theta_s;
   results.push_back(qs);
-  for (double ca : {1e-4, 3e-4, 1e-3, 3e-3}) {
+  for (std::size_t k = 0; k < cas.size(); ++k) {
     StudyRunResult r;
-    r.measured.measured = true;
-    r.measured.theta.steady = true;
-    r.measured.line_speed = ca * c.surface_tension / c.viscosity;
-    r.measured.theta.mean = std::acos(std::cos(theta_s * degree) - A * std::pow(ca, B)) / degree;
+    r.measured.measured = r.measured.theta.steady = true;
+    r.measured.line_speed = cas[k] * c.surface_tension / c.viscosity;
+    r.measured.creep = creep(k);
+    r.measured.theta.mean =
+        std::acos(std::cos(theta_s * degree) - A * std::pow(cas[k], B)) / degree + creep(k);
     results.push_back(r);
   }
+  return results;
+}
+
+TEST(StudyAnalysis, FitRecoversAKnownLawFromRunResults) {
+  // Advancing: theta_d > theta_s, cos theta_d = cos theta_s - A Ca^B exactly.
+  const StudyConfig c = config();
+  const double A = 0.9, B = 0.5, theta_s = 65;
+  std::vector<StudyRunResult> results =
+      runs_on_the_law(c, A, B, theta_s, {1e-4, 3e-4, 1e-3, 3e-3}, [](std::size_t) { return 0.0; });
   StudyRunResult unsteady = results.back();  // not steady: left out of the fit
   unsteady.measured.theta.steady = false;
   unsteady.measured.theta.mean = 89;
@@ -126,23 +138,9 @@ TEST(StudyAnalysis, FitRecoversAKnownLawFromRunResults) {
 TEST(StudyAnalysis, TheRestDriftIsRemovedFromThetaD) {
   const StudyConfig c = config();
   const double A = 0.5, B = 0.6, theta_s = 64;
-  std::vector<StudyRunResult> results;
-  StudyRunResult qs;
-  qs.run.quasi_static = true;
-  qs.measured.measured = true;
-  qs.measured.theta_end.mean = theta_s;
-  results.push_back(qs);
-  double creep = 0.1;
-  for (double ca : {4e-4, 4e-3, 1.3e-2, 4e-2}) {
-    StudyRunResult r;
-    r.measured.measured = r.measured.theta.steady = true;
-    r.measured.line_speed = ca * c.surface_tension / c.viscosity;
-    r.measured.creep = creep;
-    r.measured.theta.mean =
-        std::acos(std::cos(theta_s * degree) - A * std::pow(ca, B)) / degree + creep;
-    creep += 0.15;
-    results.push_back(r);
-  }
+  const std::vector<StudyRunResult> results =
+      runs_on_the_law(c, A, B, theta_s, {4e-4, 4e-3, 1.3e-2, 4e-2},
+                      [](std::size_t k) { return 0.1 + 0.15 * static_cast<double>(k); });
   const std::vector<StudyFit> fits = fit_study(results, c, RelaxedAngle{});
   ASSERT_TRUE(fits[0].fit.fitted);
   EXPECT_EQ(fits[0].fit.points, 4u);
