@@ -15,6 +15,8 @@
 #include "kernel_launch.hpp"
 #include "lattice_setup.hpp"
 #include "forces/momentum_pairs.hpp"
+#include "scene/physics_term.hpp"
+#include "scene/scene_reader.hpp"
 #include "solver/force_stages.hpp"
 #include "solver/stages/capillary_stages.hpp"
 
@@ -108,21 +110,44 @@ ForceParameters capillary_parameters(const CapillaryTerms terms) {
     prm.pair_shape = PairForceShape::spline;
     prm.pair_range = 6 * lattice_spacing;
   }
-  prm.repulsive_wall = terms.wall;
-  prm.wall_k_over_beta = 3;  // K = 3 m^2/s^2, beta = 1
-  prm.wall_h = prm.h;
-  prm.interfacial = terms.interfacial;
-  prm.interfacial_eta = Real(0.002);
-  prm.interfacial_cutoff = 2 * lattice_spacing;
   return prm;
+}
+
+// The wall force and the interfacial viscous force are self-owned terms
+// (scene/repulsive_wall_term.cpp, scene/interfacial_term.cpp): read from a scene with the
+// lattice's spacing and h, as a run reads them; K = 3 m^2/s^2, beta = 1, h_w = h;
+// eta* = 0.002 Pa s, L0^S = 2 L0, per pair.
+Scene capillary_terms_scene(const CapillaryTerms terms, const Precision precision) {
+  const std::string text = R"([domain]
+min = [0, 0]
+max = [1, 1]
+[discretisation]
+spacing = 1e-3
+h_over_spacing = 1.3
+precision = ")" + std::string(precision == Precision::double_ ? "double" : "mixed") +
+                           R"("
+[time]
+end = 1
+[[material]]
+name = "water"
+density = 1000
+sound_speed = 10
+[[block]]
+name = "water"
+material = "water"
+min = [0, 0]
+max = [0.5, 0.5]
+)";
+  std::string tables;
+  if (terms.wall) tables += "[repulsive_wall]\nstrength = 3.0\n";
+  if (terms.interfacial) tables += "[interfacial_viscosity]\neta = 0.002\ncutoff = 2e-3\n";
+  return parse_scene(text + tables, "bench_capillary_terms.toml");
 }
 
 // The largest cut-off of the enabled capillary terms (the pairs/s counter's).
 Real capillary_cutoff(const ForceParameters& prm) {
   Real c = 0;
   if (prm.pair_shape != PairForceShape::none) c = std::fmax(c, prm.pair_range);
-  if (prm.repulsive_wall) c = std::fmax(c, 2 * prm.wall_h);
-  if (prm.interfacial) c = std::fmax(c, prm.interfacial_cutoff);
   return c;
 }
 
@@ -130,6 +155,9 @@ void run_capillary(benchmark::State& st, const CapillaryTerms terms,
                    const Precision precision = Precision::double_) {
   ForceParameters prm = capillary_parameters(terms);
   prm.precision = precision;
+  const Scene scene = capillary_terms_scene(terms, precision);
+  for (const auto& term : scene.terms)
+    prm.terms_cutoff = std::fmax(prm.terms_cutoff, term->cutoff(scene));
   LatticeOptions options;
   options.solid_rows = wall_rows;
   options.max_cutoff = prm.max_cutoff();
@@ -140,11 +168,13 @@ void run_capillary(benchmark::State& st, const CapillaryTerms terms,
   // The scene's stages after density, EOS and momentum: the capillary ones.
   ForceStages<Exec> stages = make_force_stages<Exec>(prm);
   stages.erase(stages.begin(), stages.begin() + 3);
+  for (const auto& term : scene.terms) term->append_stages(stages, scene);
   run_timed(st, [&] {
     for (const auto& stage : stages) stage->run(ctx);
   });
   set_counters(st, lat.state.size(),
-               count_pairs(lat.cells, lat.state, capillary_cutoff(prm), PairPass::force_pass),
+               count_pairs(lat.cells, lat.state, std::fmax(capillary_cutoff(prm), prm.terms_cutoff),
+                           PairPass::force_pass),
                lat.cells);
 }
 

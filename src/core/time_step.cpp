@@ -5,9 +5,7 @@
 namespace capsph {
 
 Real TimeStepLimits::smallest() const {
-  return std::fmin(
-      std::fmin(std::fmin(std::fmin(acoustic, viscous), std::fmin(force, capillary)), interfacial),
-      term);
+  return std::fmin(std::fmin(std::fmin(acoustic, viscous), std::fmin(force, capillary)), term);
 }
 
 std::string TimeStepLimits::binding() const {
@@ -16,7 +14,6 @@ std::string TimeStepLimits::binding() const {
   if (s == viscous) return "viscous (0.125 h^2/nu)";
   if (s == force) return "force (0.25 sqrt(h/|f|max))";
   if (s == capillary) return "capillary (0.25 sqrt(rho h^3/(2 pi sigma)))";
-  if (s == interfacial) return "interfacial (0.5 m/(2 eta* N))";
   return term_name;
 }
 
@@ -28,7 +25,6 @@ TimeStepLimits time_step_limits(const TimeStepInputs& in) {
   if (in.max_acceleration > 0) lim.force = 0.25 * std::sqrt(h / in.max_acceleration);
   if (in.surface_tension > 0 && in.min_density > 0)
     lim.capillary = 0.25 * std::sqrt(in.min_density * h * h * h / (2 * M_PI * in.surface_tension));
-  if (in.interfacial_drag_rate > 0) lim.interfacial = 0.5 / in.interfacial_drag_rate;
   if (in.term_limit > 0) {
     lim.term = in.term_limit;
     lim.term_name = in.term_limit_name;

@@ -1,6 +1,7 @@
 #pragma once
 // The run record: output_dir/run.toml, with the full run metadata and the final summary of the
 // run, written atomically when the run ends (or stops on an error).
+#include "core/toml_text.hpp"
 #include "output/run_info.hpp"
 
 #include <filesystem>
@@ -28,12 +29,5 @@ std::string run_record_toml(const RunInfo& info, const RunSummary& summary);
 // Throws std::runtime_error naming the path on failure.
 std::filesystem::path write_run_record(const std::filesystem::path& output_dir, const RunInfo& info,
                                        const RunSummary& summary);
-
-// `text` as a TOML basic string, quotes included. With multiline, a """-delimited string that
-// keeps newlines literal (readable scene text); otherwise a one-line "..." string.
-std::string toml_string(const std::string& text, bool multiline = false);
-
-// A TOML float that reads back bit for bit (%.17g, with ".0" added to integral values).
-std::string toml_float(double value);
 
 }  // namespace capsph

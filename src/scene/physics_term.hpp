@@ -29,11 +29,15 @@ struct TermTimeStepLimit {
 
 class PhysicsTerm {
  public:
-  explicit PhysicsTerm(std::string table) : table_(std::move(table)) {}
+  // enabled false: the table is present with enabled = false, and nothing of the term runs
+  // (the reader keeps it out of Scene::terms and names it in Scene::switched_off_terms).
+  explicit PhysicsTerm(std::string table, bool enabled = true)
+      : table_(std::move(table)), enabled_(enabled) {}
   virtual ~PhysicsTerm() = default;
 
   // The scene table the term was read from (its registry name), e.g. "csf".
   const std::string& table() const { return table_; }
+  bool enabled() const { return enabled_; }
 
   // The table's keys as they ran, defaults included, as TOML lines that read back into the same
   // term (the header "[table]" is written by the scene description).
@@ -51,6 +55,7 @@ class PhysicsTerm {
 
  private:
   std::string table_;
+  bool enabled_;
 };
 
 // The base a term derives from: it writes one member template

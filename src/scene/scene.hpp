@@ -136,27 +136,6 @@ struct WallTreatment {
   WallViscous viscous = WallViscous::no_slip;
 };
 
-// Monaghan-Kajtar (2009) repulsive boundary force (docs/method.md §4): with the repulsive wall
-// model the only wall force; with the other models a guard against penetration on top of them.
-struct RepulsiveWall {
-  bool enabled = false;
-  Real strength = 0;       // K (m^2/s^2)
-  Real range = 0;          // h_w (m): the force acts for r < 2 h_w; 0 = the kernel's h
-  Real spacing_ratio = 1;  // beta = fluid spacing / boundary spacing
-};
-
-// Interfacial viscous force (docs/method.md section 5, docs/walls.md): per_pair, the method's
-// -2 eta* (v_l - v_s) per liquid-solid pair closer than `cutoff` (L0^S); smooth, the same with
-// each pair weighted by a kernel of support L0^S whose lattice sum is the pairs' mean count.
-enum class InterfacialForm { per_pair, smooth };
-
-struct InterfacialViscosity {
-  bool enabled = false;
-  InterfacialForm form = InterfacialForm::per_pair;
-  Real eta = 0;     // eta* (Pa s)
-  Real cutoff = 0;  // m
-};
-
 // A contact-angle probe (docs/method.md section 7, analysis/contact_angle.hpp): a straight wall on
 // which the run measures the angle of the liquid's interface at every time-series row, written
 // as the columns theta_<name>, contact_x_<name>, contact_y_<name>, fit_points_<name>.
@@ -245,13 +224,17 @@ struct Scene {
 
   WallTreatment boundary;  // [boundary]: the wall model
   PairForce pair_force;
-  RepulsiveWall repulsive_wall;
-  InterfacialViscosity interfacial;
   std::vector<ContactAngleProbe> contact_angle_probes;
   std::vector<LiquidRegionProbe> liquid_region_probes;
   std::vector<VelocityProfileProbe> velocity_profile_probes;
   // The self-owned terms the scene's tables ask for, in registry order (scene/term_registry.hpp).
   std::vector<std::shared_ptr<const PhysicsTerm>> terms;
+  // The registered tables present with enabled = false: nothing of theirs runs.
+  std::vector<std::string> switched_off_terms;
+  // The term read from [table]; null when the table is absent or switched off.
+  const PhysicsTerm* term(const std::string& table) const;
+  // Whether the scene has the registered table [table], switched on or off.
+  bool has_table(const std::string& table) const;
 
   Real smoothing_length() const { return h_over_spacing * spacing; }
 };

@@ -25,7 +25,8 @@ void read_boundary(const Table& top, Scene& scene) {
                                    "density_summation", "clamp_negative_pressure"});
   // Without [boundary] a scene keeps the model its other tables imply: Monaghan-Kajtar walls
   // alone when [repulsive_wall] is on, dynamic solids otherwise.
-  const std::string implied = scene.repulsive_wall.enabled ? "repulsive" : "dynamic";
+  const bool wall_force = scene.term("repulsive_wall") != nullptr;
+  const std::string implied = wall_force ? "repulsive" : "dynamic";
   const std::string model = t.choice("model", {"dynamic", "extrapolated", "repulsive"}, implied);
   WallTreatment& w = scene.boundary;
   w.model = model == "extrapolated" ? WallModel::extrapolated
@@ -38,7 +39,7 @@ void read_boundary(const Table& top, Scene& scene) {
 
   const bool summation_given = physics.has("density_summation");
   if (repulsive) {
-    if (!scene.repulsive_wall.enabled)
+    if (!wall_force)
       t.fail("model",
              "the repulsive wall model needs [repulsive_wall] (its force is then the "
              "only one that keeps the fluid out of the solids)");

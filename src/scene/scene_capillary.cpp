@@ -123,36 +123,8 @@ void read_pair_force(const Table& top, Scene& scene) {
            "the pair-force range " + format_real(pf.range) + " m is larger than the domain");
 }
 
-void read_repulsive_wall(const Table& top, Scene& scene) {
-  const Table t = top.table("repulsive_wall", "[repulsive_wall]",
-                            {"enabled", "strength", "range", "spacing_ratio"});
-  if (!t.present()) return;
-  RepulsiveWall& w = scene.repulsive_wall;
-  w.enabled = t.boolean("enabled", true);
-  w.strength = t.real("strength", Range::positive(), "m^2/s^2");
-  w.range = t.real("range", Range::non_negative(), "m; 0 = the kernel's h", 0);
-  w.spacing_ratio = t.real("spacing_ratio", Range::positive(), "", 1);
-}
-
-void read_interfacial(const Table& top, Scene& scene) {
-  const Table t = top.table("interfacial_viscosity", "[interfacial_viscosity]",
-                            {"enabled", "form", "eta", "cutoff"});
-  if (!t.present()) return;
-  InterfacialViscosity& iv = scene.interfacial;
-  iv.enabled = t.boolean("enabled", true);
-  iv.form = t.choice("form", {"per_pair", "smooth"}, "per_pair") == "smooth"
-                ? InterfacialForm::smooth
-                : InterfacialForm::per_pair;
-  iv.eta = t.real("eta", Range::non_negative(), "Pa s");
-  iv.cutoff = t.real("cutoff", Range::positive(), "m");
-}
-
 }  // namespace
 
-void read_capillary(const Table& top, Scene& scene) {
-  read_pair_force(top, scene);
-  read_repulsive_wall(top, scene);
-  read_interfacial(top, scene);
-}
+void read_capillary(const Table& top, Scene& scene) { read_pair_force(top, scene); }
 
 }  // namespace capsph::detail

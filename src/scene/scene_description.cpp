@@ -1,5 +1,6 @@
 #include "scene/scene_description.hpp"
 
+#include "core/toml_text.hpp"
 #include "scene/scene_boundary.hpp"
 #include "scene/scene_toml.hpp"
 #include "scene/physics_term.hpp"
@@ -13,46 +14,11 @@ namespace capsph {
 
 namespace {
 
-// A TOML float that reads back to the same double (an integer value gets ".0").
-std::string number(Real v) {
-  std::string s = detail::format_real(v);
-  if (std::isfinite(v) && s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
+std::string number(Real v) { return toml_shortest_float(v); }
 
 std::string vec(const Vec2& v) { return "[" + number(v[0]) + ", " + number(v[1]) + "]"; }
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
-          out += buffer;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
+std::string quoted(const std::string& s) { return toml_string(s); }
 
 const char* boolean(bool b) { return b ? "true" : "false"; }
 
@@ -225,17 +191,6 @@ std::string describe_scene(const Scene& s) {
             << "b = " << quoted(material_name(static_cast<int>(b))) << "\n"
             << "s = " << number(pf.strength[a * n + b]) << "  # N/m\n";
   }
-  if (s.repulsive_wall.enabled)
-    o << "\n[repulsive_wall]\n"
-      << "strength = " << number(s.repulsive_wall.strength) << "  # m^2/s^2\n"
-      << "range = " << number(s.repulsive_wall.range) << "  # m (0: the kernel's h)\n"
-      << "spacing_ratio = " << number(s.repulsive_wall.spacing_ratio) << "\n";
-  if (s.interfacial.enabled)
-    o << "\n[interfacial_viscosity]\n"
-      << "form = " << quoted(s.interfacial.form == InterfacialForm::smooth ? "smooth" : "per_pair")
-      << "\n"
-      << "eta = " << number(s.interfacial.eta) << "  # Pa s\n"
-      << "cutoff = " << number(s.interfacial.cutoff) << "  # m\n";
   for (const auto& term : s.terms) o << "\n[" << term->table() << "]\n" << term->describe();
 
   for (const LiquidRegionProbe& p : s.liquid_region_probes) {

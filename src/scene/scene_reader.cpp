@@ -217,23 +217,10 @@ Scene parse_scene(const std::string& text, const std::string& file,
   scene.overrides = overrides;
 
   // The built-in tables, then the self-owned terms' (scene/term_registry.hpp).
-  std::vector<std::string> tables{"scene",
-                                  "domain",
-                                  "discretisation",
-                                  "time",
-                                  "physics",
-                                  "output",
-                                  "material",
-                                  "block",
-                                  "wall",
-                                  "motion",
-                                  "boundary",
-                                  "pair_force",
-                                  "repulsive_wall",
-                                  "interfacial_viscosity",
-                                  "contact_angle",
-                                  "liquid_region",
-                                  "velocity_profile"};
+  std::vector<std::string> tables{"scene",         "domain",        "discretisation",  "time",
+                                  "physics",       "output",        "material",        "block",
+                                  "wall",          "motion",        "boundary",        "pair_force",
+                                  "contact_angle", "liquid_region", "velocity_profile"};
   for (std::string& name : term_table_names()) tables.push_back(std::move(name));
   const Table top(ctx, &root, "", "the top level", tables);
   const Table info = top.table("scene", "[scene]", {"name"});
@@ -248,8 +235,8 @@ Scene parse_scene(const std::string& text, const std::string& file,
   read_output(top, scene);
   detail::read_objects(top, scene);
   detail::read_capillary(top, scene);
-  detail::read_boundary(top, scene);
   read_terms(top, scene);
+  detail::read_boundary(top, scene);
   detail::read_contact_angle_probes(top, scene);
   detail::read_liquid_region_probes(top, scene);
   detail::read_velocity_profile_probes(top, scene);

@@ -5,7 +5,7 @@
 namespace capsph {
 
 // Each entry X(name): the scene table [name], read by read_<name>_term.
-#define CAPSPH_SELF_OWNED_TERMS(X) X(csf)
+#define CAPSPH_SELF_OWNED_TERMS(X) X(repulsive_wall) X(interfacial_viscosity) X(csf)
 
 #define CAPSPH_DECLARE_TERM_READER(name)                                                          \
   std::shared_ptr<const PhysicsTerm> read_##name##_term(const detail::Table&, const std::string&, \
@@ -28,7 +28,25 @@ std::vector<std::string> term_table_names() {
 
 void read_terms(const detail::Table& top, Scene& scene) {
   for (const RegisteredTerm& t : registered_terms())
-    if (auto term = t.read(top, t.table, scene)) scene.terms.push_back(std::move(term));
+    if (auto term = t.read(top, t.table, scene)) {
+      if (term->enabled())
+        scene.terms.push_back(std::move(term));
+      else
+        scene.switched_off_terms.emplace_back(t.table);
+    }
+}
+
+const PhysicsTerm* Scene::term(const std::string& table) const {
+  for (const auto& t : terms)
+    if (t->table() == table) return t.get();
+  return nullptr;
+}
+
+bool Scene::has_table(const std::string& table) const {
+  if (term(table)) return true;
+  for (const std::string& off : switched_off_terms)
+    if (off == table) return true;
+  return false;
 }
 
 }  // namespace capsph

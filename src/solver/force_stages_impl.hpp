@@ -71,16 +71,6 @@ ForceStages<ExecSpace> make_force_stages_in(const ForceParameters& prm) {
     case PairForceShape::none:
       break;
   }
-  if (prm.repulsive_wall)
-    stages.push_back(
-        std::make_unique<RepulsiveWallStage<ExecSpace, S>>(prm.wall_k_over_beta, prm.wall_h));
-  if (prm.interfacial && prm.interfacial_smooth)
-    stages.push_back(std::make_unique<SmoothInterfacialStage<ExecSpace>>(
-        prm.interfacial_eta, prm.interfacial_cutoff,
-        InterfacialContact{prm.interfacial_contact_count, prm.interfacial_contact_weight}));
-  else if (prm.interfacial)
-    stages.push_back(std::make_unique<InterfacialStage<ExecSpace, S>>(prm.interfacial_eta,
-                                                                      prm.interfacial_cutoff));
   return stages;
 }
 

@@ -7,7 +7,6 @@
 #include "integration/leapfrog.hpp"
 #include "solver/force_stages.hpp"
 #include "scene/physics_term.hpp"
-#include "walls/smooth_interfacial_viscosity.hpp"
 
 #include <cmath>
 #include <limits>
@@ -72,19 +71,6 @@ Real estimated_surface_tension(const Scene& scene) {
   return std::fabs(density * density / 3 * s_max * integral);
 }
 
-// The largest rate k = 2 eta* N / m of the interfacial drag on a liquid particle of the lightest
-// material (time_step.hpp). N: per pair, a bound on the partners' count (the lattice sites
-// within L0^S of a point number at most pi (L0^S / L0 + 1/sqrt(2))^2); smooth, the contact count
-// N_c, which that form never exceeds.
-Real interfacial_drag_rate(const Scene& scene, const Real min_density) {
-  const Real reach = scene.interfacial.cutoff / scene.spacing + 0.7071067811865476;
-  const Real partners = scene.interfacial.form == InterfacialForm::smooth
-                            ? interfacial_contact(scene.interfacial.cutoff / scene.spacing).count
-                            : 3.14159265358979323846 * reach * reach;
-  const Real mass = min_density * scene.spacing * scene.spacing;
-  return 2 * scene.interfacial.eta * partners / mass;
-}
-
 ForceParameters force_parameters(const Scene& scene) {
   ForceParameters p;
   p.kernel = scene.kernel;
@@ -103,18 +89,6 @@ ForceParameters force_parameters(const Scene& scene) {
   p.spline_attraction = scene.pair_force.spline_attraction;
   p.spline_ratio = scene.pair_force.spline_ratio;
   p.num_materials = static_cast<int>(scene.materials.size());
-  p.repulsive_wall = scene.repulsive_wall.enabled;
-  p.wall_k_over_beta = scene.repulsive_wall.strength / scene.repulsive_wall.spacing_ratio;
-  p.wall_h = scene.repulsive_wall.range > 0 ? scene.repulsive_wall.range : p.h;
-  p.interfacial = scene.interfacial.enabled;
-  p.interfacial_smooth = scene.interfacial.form == InterfacialForm::smooth;
-  p.interfacial_eta = scene.interfacial.eta;
-  p.interfacial_cutoff = scene.interfacial.cutoff;
-  if (p.interfacial_smooth) {
-    const InterfacialContact c = interfacial_contact(scene.interfacial.cutoff / scene.spacing);
-    p.interfacial_contact_count = c.count;
-    p.interfacial_contact_weight = c.weight;
-  }
   // The wall model (scene.walls, docs/walls.md); the reader has made density_from_fluid_only
   // agree with it, so what the run record says is what runs.
   p.solids_in_sums = scene.boundary.model != WallModel::repulsive;
@@ -130,8 +104,6 @@ ForceParameters force_parameters(const Scene& scene) {
 Real ForceParameters::max_cutoff() const {
   Real c = smoothing_support_factor(kernel) * h;
   if (pair_shape != PairForceShape::none) c = std::fmax(c, pair_range);
-  if (repulsive_wall) c = std::fmax(c, 2 * wall_h);
-  if (interfacial) c = std::fmax(c, interfacial_cutoff);
   if (terms_cutoff > 0) c = std::fmax(c, terms_cutoff);
   return c;
 }
@@ -221,8 +193,6 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   if (scene.pair_force.shape != PairForceShape::none)
     limit_inputs_.surface_tension = estimated_surface_tension(scene);
   limit_inputs_.min_density = min_density;
-  if (scene.interfacial.enabled)
-    limit_inputs_.interfacial_drag_rate = interfacial_drag_rate(scene, min_density);
   for (const auto& term : scene.terms) {
     const TermTimeStepLimit limit = term->time_step_limit(scene);
     if (limit.seconds > 0 &&

@@ -41,11 +41,6 @@ struct ForceParameters {
   PairForceShape pair_shape = PairForceShape::none;
   Real pair_range = 0, spline_repulsion = 1.303, spline_attraction = 1, spline_ratio = 0.85;
   int num_materials = 0;
-  bool repulsive_wall = false;
-  Real wall_k_over_beta = 0, wall_h = 0;
-  bool interfacial = false, interfacial_smooth = false;
-  Real interfacial_eta = 0, interfacial_cutoff = 0;
-  Real interfacial_contact_count = 0, interfacial_contact_weight = 0;  // N_c, S_c (smooth form)
   Real terms_cutoff = 0;  // the largest of the self-owned terms' (scene/physics_term.hpp)
 
   // Largest interaction distance of any enabled term (the neighbour grid's cell size).

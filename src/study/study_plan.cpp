@@ -98,8 +98,7 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
            "no [[contact_angle]] probe named '" + p + "' in " + c.scene +
                " (probes: " + (names.empty() ? std::string("none") : names) + ")");
   }
-  // The cutoff is required and positive whenever the table is present.
-  if (scene.interfacial.cutoff <= 0)
+  if (!scene.has_table("interfacial_viscosity"))
     for (bool with : c.interfacial)
       if (with)
         fail(c, "interfacial",
@@ -138,7 +137,7 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
              "relaxation, the constant-speed part of the fastest run (" +
              toml_float(moving_time(c, fastest) - c.ramp) + " s) and the hold");
 
-  const bool has_interfacial = scene.interfacial.cutoff > 0;
+  const bool has_interfacial = scene.has_table("interfacial_viscosity");
   std::vector<StudyRun> runs;
   for (StudyDirection d : c.directions)
     for (bool with : c.interfacial) {

@@ -2,6 +2,7 @@
 // description, and the malformed corpus (tests/scene/malformed: each file names the message
 // fragment and the line it must be reported with). Host-only: plain TEST()s.
 #include "scene/particle_builder.hpp"
+#include "scene/physics_term.hpp"
 #include "scene/scene_description.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -420,9 +421,11 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.density_from_fluid_only, b.density_from_fluid_only);
   EXPECT_EQ(a.boundary.model, b.boundary.model);
   EXPECT_EQ(a.boundary.viscous, b.boundary.viscous);
-  EXPECT_EQ(a.repulsive_wall.enabled, b.repulsive_wall.enabled);
-  EXPECT_EQ(a.interfacial.enabled, b.interfacial.enabled);
-  EXPECT_EQ(a.interfacial.form, b.interfacial.form);
+  ASSERT_EQ(a.terms.size(), b.terms.size());
+  for (std::size_t i = 0; i < a.terms.size(); ++i) {
+    EXPECT_EQ(a.terms[i]->table(), b.terms[i]->table());
+    EXPECT_EQ(a.terms[i]->describe(), b.terms[i]->describe());
+  }
   EXPECT_EQ(a.snapshot_interval, b.snapshot_interval);
   EXPECT_EQ(a.series_interval, b.series_interval);
   ASSERT_EQ(a.materials.size(), b.materials.size());
@@ -493,6 +496,23 @@ TEST(SceneReader, DescriptionReadsBackToTheSameScene) {
   expect_same_scene(minimal, parse_scene(described, "minimal.toml"));
 }
 
+// A self-owned term's table with enabled = false runs nothing: it is not among the scene's
+// terms, the description (what ran) leaves it out, and the scene still knows the table is there
+// (the study switches it on and off per run).
+TEST(SceneReader, ASwitchedOffTermRunsNothing) {
+  const std::string table = "[interfacial_viscosity]\neta = 0.002\ncutoff = 0.2\n";
+  const Scene on = parse_scene(std::string(minimal_scene) + table, "on.toml");
+  ASSERT_NE(on.term("interfacial_viscosity"), nullptr);
+  EXPECT_NE(describe_scene(on).find("[interfacial_viscosity]"), std::string::npos);
+  const Scene off = parse_scene(std::string(minimal_scene) + table, "off.toml",
+                                {"interfacial_viscosity.enabled=false"});
+  EXPECT_EQ(off.term("interfacial_viscosity"), nullptr);
+  EXPECT_TRUE(off.terms.empty());
+  EXPECT_TRUE(off.has_table("interfacial_viscosity"));
+  EXPECT_EQ(describe_scene(off).find("[interfacial_viscosity]"), std::string::npos);
+  EXPECT_FALSE(parse_scene(minimal_scene, "none.toml").has_table("interfacial_viscosity"));
+}
+
 // What runs is what the record says (run.toml's `parameters` is describe_scene): a model implied by
 // other tables is spelled out, and so is the density summation it forces.
 TEST(SceneReader, DescriptionRecordsTheEffectiveWallPhysics) {
@@ -520,8 +540,8 @@ TEST(SceneReader, DescriptionRecordsTheEffectiveWallPhysics) {
   EXPECT_EQ(e.boundary.model, WallModel::extrapolated);
   EXPECT_EQ(e.boundary.viscous, WallViscous::free_slip);
   EXPECT_FALSE(e.density_from_fluid_only);
-  EXPECT_TRUE(e.repulsive_wall.enabled);  // the guard
-  EXPECT_EQ(e.interfacial.form, InterfacialForm::smooth);
+  EXPECT_NE(e.term("repulsive_wall"), nullptr);  // the guard
+  ASSERT_NE(e.term("interfacial_viscosity"), nullptr);
   const std::string described = describe_scene(e);
   for (const char* line :
        {"model = \"extrapolated\"", "density_summation = \"all\"", "form = \"smooth\""})

@@ -57,7 +57,7 @@ cutoff = 1e-4
 double interfacial_limit(const std::string& form, double eta) {
   const Scene scene = parse_scene(scene_with(form, eta), "interfacial.toml");
   const Simulation<Kokkos::DefaultHostExecutionSpace> sim(scene, build_particles(scene));
-  return sim.limits().interfacial;
+  return sim.limits().term;
 }
 
 TEST(InterfacialTimeStep, HalfTheInverseDragRate) {
@@ -73,9 +73,10 @@ TEST(InterfacialTimeStep, HalfTheInverseDragRate) {
 TEST(InterfacialTimeStep, BindsWhenTheDragIsStrong) {
   const Scene scene = parse_scene(scene_with("smooth", 50.0), "interfacial.toml");
   const Simulation<Kokkos::DefaultHostExecutionSpace> sim(scene, build_particles(scene));
-  EXPECT_EQ(sim.limits().smallest(), sim.limits().interfacial);
-  EXPECT_EQ(sim.limits().binding(), "interfacial (0.5 m/(2 eta* N))");
-  EXPECT_LE(sim.dt(), sim.limits().interfacial);
+  EXPECT_EQ(sim.limits().smallest(), sim.limits().term);
+  EXPECT_EQ(sim.limits().binding(),
+            "interfacial drag of [interfacial_viscosity] (0.5 m/(2 eta* N))");
+  EXPECT_LE(sim.dt(), sim.limits().term);
 }
 
 }  // namespace
