@@ -16,6 +16,7 @@
 //  - peak spurious velocity, max |u| of the fluid, as the capillary number mu |u|max / sigma;
 //  - deformation (Ixx - Iyy)/(Ixx + Iyy) of the second moments, for the mode-2 oscillation.
 #include "analysis/circle_fit.hpp"
+#include "analysis/line_fit.hpp"
 #include "scene/scene.hpp"
 #include "state/particle_state.hpp"
 
@@ -81,17 +82,6 @@ inline Real spurious_capillary_number(const DropMeasurement& m, Real viscosity, 
 // Mean of a set of measurements of one drop (time averaging); the centre, radii, pressures,
 // speeds and deformations are averaged, max_speed is the largest.
 DropMeasurement average(const std::vector<DropMeasurement>& samples);
-
-// Least-squares straight line y = slope x + intercept, with the standard error of the slope
-// and the root mean square residual.
-struct LineFit {
-  Real slope = 0, intercept = 0;
-  Real slope_error = 0;
-  Real rms_residual = 0;
-  std::size_t points = 0;
-  bool valid = false;  // at least 2 points with distinct x
-};
-LineFit fit_line(const std::vector<Real>& x, const std::vector<Real>& y);
 
 // Laplace law in 2D, P_in - P_out = sigma / R: fits the jump against 1/R; the slope is the
 // measured sigma (N/m), the intercept the jump at infinite radius.

@@ -1,5 +1,6 @@
 #include "calibration/calibration_theta.hpp"
 
+#include "analysis/line_fit.hpp"
 #include "analysis/liquid_field.hpp"
 #include "core/execution_spaces.hpp"
 #include "core/kokkos_compat.hpp"
@@ -54,30 +55,6 @@ Pair find_pair(const Scene& scene) {
 
 Real strength_of(const Scene& scene, std::size_t a, std::size_t b) {
   return scene.pair_force.strength.at(a * scene.materials.size() + b);
-}
-
-struct Line {
-  Real slope = 0, intercept = 0;
-};
-
-Line least_squares(const std::vector<Real>& x, const std::vector<Real>& y) {
-  const std::size_t n = x.size();
-  Real mx = 0, my = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    mx += x[k];
-    my += y[k];
-  }
-  mx /= static_cast<Real>(n);
-  my /= static_cast<Real>(n);
-  Real sxx = 0, sxy = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    sxx += (x[k] - mx) * (x[k] - mx);
-    sxy += (x[k] - mx) * (y[k] - my);
-  }
-  Line l;
-  l.slope = sxx > 0 ? sxy / sxx : 0;
-  l.intercept = my - l.slope * mx;
-  return l;
 }
 
 Real mean_of(const std::vector<Real>& v) {
@@ -188,7 +165,7 @@ SessileRun run_sessile(const Scene& base, const Pair& pair, Real ratio, ThetaBra
       if (sim.time() >= settings.steady_window - 1e-12 && t.size() - first >= 3) {
         const std::vector<Real> wt(t.begin() + first, t.end()),
             wa(fitted.begin() + first, fitted.end());
-        const Line l = least_squares(wt, wa);
+        const LineFit l = fit_line(wt, wa);
         const auto mm = std::minmax_element(wa.begin(), wa.end());
         const Real change = std::fabs(l.slope * (wt.back() - wt.front()));
         if (change < settings.steady_tolerance &&
@@ -307,7 +284,9 @@ ThetaFit fit_theta(ThetaBranch branch, const std::vector<Real>& ratios,
   f.degrees = degrees;
   std::vector<Real> c;
   for (Real d : degrees) c.push_back(std::cos(d * degree));
-  const Line l = least_squares(ratios, c);
+  const LineFit l = fit_line(ratios, c);
+  if (!l.valid)
+    throw std::invalid_argument("contact-angle fit: needs at least two distinct ratios");
   f.slope = l.slope;
   f.intercept = l.intercept;
   Real ss = 0;

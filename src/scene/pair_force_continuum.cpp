@@ -46,6 +46,12 @@ Real continuum_virial_pressure(const PairForce& pf, Real spacing, Real strength)
   return (pi * n * n / 2) * strength * shape_moment(pf, 2);
 }
 
+Real strongest_continuum_surface_tension(const PairForce& pf, Real spacing) {
+  Real s_max = 0;
+  for (Real s : pf.strength) s_max = std::fmax(s_max, std::fabs(s));
+  return std::fabs(continuum_surface_tension(pf, spacing, s_max));
+}
+
 Real strength_for_surface_tension(Real sigma, const PairForce& pf, Real spacing, Real ratio) {
   const Real per_unit = continuum_surface_tension(pf, spacing, 1);
   if (!(per_unit > 0))

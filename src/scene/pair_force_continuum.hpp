@@ -21,6 +21,10 @@ void check_pair_force(const PairForce& pair_force);
 Real continuum_surface_tension(const PairForce& pair_force, Real spacing, Real strength);
 Real continuum_virial_pressure(const PairForce& pair_force, Real spacing, Real strength);
 
+// The continuum surface tension of the strongest pair of the scene (largest |s|), as a magnitude:
+// the sigma of the capillary time-step limit (core/time_step.hpp).
+Real strongest_continuum_surface_tension(const PairForce& pair_force, Real spacing);
+
 // The liquid-liquid strength s (N/m) whose measured surface tension is sigma (N/m), at a
 // shape, range, kernel and spacing whose calibration ratio (measured / estimated) is `ratio`.
 Real strength_for_surface_tension(Real sigma, const PairForce& pair_force, Real spacing,

@@ -3,8 +3,8 @@
 #include "solver/simulation.hpp"
 
 #include "core/execution_spaces.hpp"
-#include "forces/pair_force_shapes.hpp"
 #include "integration/leapfrog.hpp"
+#include "scene/pair_force_continuum.hpp"
 #include "solver/force_stages.hpp"
 #include "scene/physics_term.hpp"
 
@@ -49,27 +49,6 @@ struct MaxAcceleration {
     if (v > m) m = v;
   }
 };
-
-// Continuum estimate of sigma for the capillary time-step limit (docs/method.md section 3):
-// sigma = -(n^2/3) int r^3 F(r) dr with n = 1/L0^2 and the liquid-liquid strength, by
-// quadrature of the shape as coded. Calibration (issue: capillary physics) refines it.
-Real estimated_surface_tension(const Scene& scene) {
-  const PairForce& pf = scene.pair_force;
-  Real s_max = 0;
-  for (Real s : pf.strength) s_max = std::fmax(s_max, std::fabs(s));
-  const CosinePairForce cosine(pf.range);
-  const SplinePairForce spline(pf.range, pf.spline_ratio, pf.spline_repulsion,
-                               pf.spline_attraction);
-  const int n = 2000;
-  Real integral = 0;
-  for (int k = 0; k < n; ++k) {
-    const Real r = (k + 0.5) * pf.range / n;
-    const Real f = pf.shape == PairForceShape::cosine ? cosine.value(r) : spline.value(r);
-    integral += r * r * r * f * pf.range / n;
-  }
-  const Real density = 1 / (scene.spacing * scene.spacing);
-  return std::fabs(density * density / 3 * s_max * integral);
-}
 
 ForceParameters force_parameters(const Scene& scene) {
   ForceParameters p;
@@ -191,7 +170,8 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   pair_strength_ = Kokkos::View<Real*, memory_space>("capsph::pair_strength", strength.extent(0));
   Kokkos::deep_copy(pair_strength_, strength);
   if (scene.pair_force.shape != PairForceShape::none)
-    limit_inputs_.surface_tension = estimated_surface_tension(scene);
+    limit_inputs_.surface_tension =
+        strongest_continuum_surface_tension(scene.pair_force, scene.spacing);
   limit_inputs_.min_density = min_density;
   for (const auto& term : scene.terms) {
     const TermTimeStepLimit limit = term->time_step_limit(scene);
