@@ -16,6 +16,8 @@ over it (OUT/jurin/<variant>.toml, the case file plus that block); jurin_bracket
 A wall option is an entry of WALLS below: the overrides that select it and the liquid-solid
 strength ratios its sessile calibration gives for its angles, with the angles measured at those
 ratios. A new wall treatment is one more entry.
+
+Over 400 lines: the three studies share the wall table, the runner and the readers below.
 """
 import argparse
 import io

@@ -1,3 +1,8 @@
+// The contact-angle calibration (docs/capillary.md): sessile drops at a series of liquid-solid
+// strength ratios, each run until its angle is steady, cos(theta) fitted against the ratio per
+// branch, and the inverse (the ratio for an angle). Over 400 lines because the run, its
+// steadiness test and the fit share the sessile set-up and its settings; each half alone would
+// expose them.
 #include "calibration/calibration_theta.hpp"
 
 #include "analysis/line_fit.hpp"

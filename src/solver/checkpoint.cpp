@@ -2,6 +2,9 @@
 // as the snapshot writer does (a disk error then never reaches HDF5); the reader checks the
 // format and every dataset's shape before reading it into the native type it was written from,
 // so every value comes back bit for bit.
+//
+// Over 400 lines: one writer and one reader of the same file layout, kept side by side so that
+// every dataset's name, type and shape is written and checked in one place.
 #include "solver/checkpoint.hpp"
 
 #include "output/atomic_file.hpp"

@@ -22,6 +22,8 @@ Several checks can run in one process, separated by '+': `finite DIR + layer DIR
                                     tube with a moving substrate, against the v = 0 branch CTL
   refused STDERR DIR PHRASE...      a scene refused before the run: every PHRASE in the error,
                                     the file and key named, no output directory DIR
+
+Over 400 lines: one subcommand per row of the extremes table, sharing the readers at the top.
 """
 import math
 import os

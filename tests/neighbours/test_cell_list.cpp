@@ -9,6 +9,8 @@
 // involved), i.e. by ~1e-15 scale; image components are compared to 1e-12 scale (a factor ~500 of
 // margin, still far below any physical length). A pair whose image distance lies within that
 // rounding band of the cut-off could fall either way; the data below have none, which is checked.
+// Over 400 lines: every traversal (gather, symmetric sweep, contact lists, skin) is checked
+// against the same brute force and lattice generators, which live once at the top.
 #include "neighbours/pair_loop.hpp"
 #include "support/backends.hpp"
 

@@ -1,6 +1,7 @@
 // Particle snapshots and their XDMF index (docs/output_format.md): every field round-trips bit
 // for bit, the run metadata is in /run, particles.xmf points at datasets that exist with the
 // stated shapes and types, and a failed write never leaves a file under the final name.
+// Over 400 lines: one fixture writes the files that every check reads.
 #include "support/h5_reading.hpp"
 #include "support/temp_dir.hpp"
 #include "output/hdf5_support.hpp"

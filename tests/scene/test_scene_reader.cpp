@@ -1,6 +1,8 @@
 // Scene reader: every key reads back, defaults, overrides, the shipped cases, the resolved
 // description, and the malformed corpus (tests/scene/malformed: each file names the message
 // fragment and the line it must be reported with). Host-only: plain TEST()s.
+// Over 400 lines: one test per table of the scene format, sharing the minimal scene and the
+// message helpers at the top; the malformed cases live as files in tests/scene/malformed.
 #include "scene/particle_builder.hpp"
 #include "scene/physics_term.hpp"
 #include "scene/scene_description.hpp"

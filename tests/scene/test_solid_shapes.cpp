@@ -3,6 +3,7 @@
 // each fill states, depths and normals against the geometry (the distance of every site to the
 // exact surface), rest areas against the shapes' areas, the minimum spacing, and the circle
 // file's reader with its messages. Host-only: plain TEST()s.
+// Over 400 lines: one test per fill rule and shape, sharing the geometry helpers at the top.
 #include "scene/circle_file.hpp"
 #include "scene/particle_builder.hpp"
 #include "scene/scene_description.hpp"
