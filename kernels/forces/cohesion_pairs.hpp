@@ -4,6 +4,7 @@
 // sets the surface tension, the liquid-solid one the contact angle; solids feel nothing). A pair
 // term of neighbours/pair_traversal.hpp: i takes F/m_i along e_ij, j takes -F/m_j. The shape is a
 // compile-time policy (pair_force_shapes.hpp), zero at and beyond its range.
+#include "forces/acceleration_sink.hpp"
 #include "forces/pair_force_shapes.hpp"
 #include "forces/partner_data.hpp"
 #include "neighbours/pair_traversal.hpp"
@@ -23,7 +24,8 @@ struct CohesionPairs {
   Kokkos::View<const Real*, MemorySpace> strength;  // num_materials^2
   int num_materials;
   PartnerData<MemorySpace> partners;  // the material id and 1/m as Reals (partner_data.hpp)
-  RealView x, y, ax, ay;
+  RealView x, y;
+  AccelerationSink<MemorySpace, S> acceleration;  // ax, ay
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return shape.range(); }
 
@@ -50,20 +52,14 @@ struct CohesionPairs {
     to_j[1] = -fj * d.ry;
   }
   KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[2]) const {
-    ax(i) += sum[0];
-    ay(i) += sum[1];
+    acceleration.add(i, sum);
   }
   KOKKOS_FORCEINLINE_FUNCTION void given(const PairIndex j, const S (&share)[2],
                                          const bool inside) const {
-    Real &ax_j = ax(j), &ay_j = ay(j);  // the addresses unconditionally: masked stores
-    if (inside) {
-      ax_j += Real(share[0]);
-      ay_j += Real(share[1]);
-    }
+    acceleration.give(j, share, inside);
   }
   KOKKOS_INLINE_FUNCTION void swept(const int i, const Real (&sum)[2]) const {
-    ax(i) += sum[0];
-    ay(i) += sum[1];
+    acceleration.add(i, sum);
   }
 };
 

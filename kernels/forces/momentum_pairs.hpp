@@ -11,6 +11,7 @@
 // pressure and viscous terms are antisymmetric, so momentum is conserved to the rounding of the
 // products) and its solid partners (a wall policy: the wall's extrapolated or summed pressure,
 // its prescribed velocity). It adds to (ax, ay), which the momentum stage first sets to gravity.
+#include "forces/acceleration_sink.hpp"
 #include "forces/partner_data.hpp"
 #include "forces/viscosity_policies.hpp"
 #include "neighbours/pair_traversal.hpp"
@@ -30,8 +31,8 @@ struct MomentumPairs {
   Viscosity viscosity;
   PartnerData<MemorySpace> partners;  // sound speed, viscosity
   RealView x, y;
-  ConstRealView vx, vy, rho, p_over_rho2, mass;  // p_over_rho2: PressureTerm, P / rho^2
-  RealView ax, ay;
+  ConstRealView vx, vy, rho, p_over_rho2, mass;   // p_over_rho2: PressureTerm, P / rho^2
+  AccelerationSink<MemorySpace, S> acceleration;  // ax, ay
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
 
@@ -79,20 +80,14 @@ struct MomentumPairs {
     viscosity.laminar(s, o.m_i, mj, to_i, to_j);
   }
   KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[2]) const {
-    ax(i) += sum[0];
-    ay(i) += sum[1];
+    acceleration.add(i, sum);
   }
   KOKKOS_FORCEINLINE_FUNCTION void given(const PairIndex j, const S (&share)[2],
                                          const bool inside) const {
-    Real &ax_j = ax(j), &ay_j = ay(j);  // the addresses unconditionally: masked stores
-    if (inside) {
-      ax_j += Real(share[0]);
-      ay_j += Real(share[1]);
-    }
+    acceleration.give(j, share, inside);
   }
   KOKKOS_INLINE_FUNCTION void swept(const int i, const Real (&sum)[2]) const {
-    ax(i) += sum[0];
-    ay(i) += sum[1];
+    acceleration.add(i, sum);
   }
 };
 

@@ -4,6 +4,7 @@
 // solid's prescribed velocity. A pair term of neighbours/pair_traversal.hpp, gathered by fluid
 // particles over the solids; the smooth form is smooth_interfacial_viscosity.hpp.
 #include "core/one_if.hpp"
+#include "forces/acceleration_sink.hpp"
 #include "neighbours/pair_traversal.hpp"
 
 namespace capsph {
@@ -16,7 +17,8 @@ struct InterfacialDragPairs {
   using RealView = Kokkos::View<Real*, MemorySpace>;
 
   Real eta, cut;  // eta* (Pa s), L0^S (m)
-  RealView x, y, vx, vy, mass, ax, ay;
+  RealView x, y, vx, vy, mass;
+  AccelerationSink<MemorySpace, S> acceleration;  // ax, ay
 
   // A hair beyond L0^S, so that the traversal's strict r < cutoff keeps the pairs at exactly
   // r = L0^S, which a lattice has and the method's r <= L0^S counts.
@@ -38,8 +40,7 @@ struct InterfacialDragPairs {
     to_j[0] = to_j[1] = 0;  // solids feel nothing
   }
   KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[2]) const {
-    ax(i) += sum[0];
-    ay(i) += sum[1];
+    acceleration.add(i, sum);
   }
 };
 

@@ -6,6 +6,7 @@
 //   Phi(q) = (1.77/32)(1 + 5q/2 + 2q^2)(2 - q)^5.
 // A pair term of neighbours/pair_traversal.hpp, gathered by fluid particles over the solids.
 #include "core/one_if.hpp"
+#include "forces/acceleration_sink.hpp"
 #include "neighbours/pair_traversal.hpp"
 
 namespace capsph {
@@ -18,7 +19,8 @@ struct RepulsiveWallPairs {
   using RealView = Kokkos::View<Real*, MemorySpace>;
 
   Real k_over_beta, h;
-  RealView x, y, mass, ax, ay;
+  RealView x, y, mass;
+  AccelerationSink<MemorySpace, S> acceleration;  // ax, ay
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return 2 * h; }
 
@@ -41,8 +43,7 @@ struct RepulsiveWallPairs {
     to_j[0] = to_j[1] = 0;  // solids feel nothing
   }
   KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[2]) const {
-    ax(i) += sum[0];
-    ay(i) += sum[1];
+    acceleration.add(i, sum);
   }
 };
 
