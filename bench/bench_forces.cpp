@@ -146,9 +146,8 @@ max = [0.5, 0.5]
 
 // The largest cut-off of the enabled capillary terms (the pairs/s counter's).
 Real capillary_cutoff(const ForceParameters& prm) {
-  Real c = 0;
-  if (prm.pair_shape != PairForceShape::none) c = std::fmax(c, prm.pair_range);
-  return c;
+  const Real pair = prm.pair_shape != PairForceShape::none ? prm.pair_range : Real(0);
+  return std::fmax(pair, prm.terms_cutoff);  // and the self-owned terms'
 }
 
 void run_capillary(benchmark::State& st, const CapillaryTerms terms,
@@ -173,8 +172,7 @@ void run_capillary(benchmark::State& st, const CapillaryTerms terms,
     for (const auto& stage : stages) stage->run(ctx);
   });
   set_counters(st, lat.state.size(),
-               count_pairs(lat.cells, lat.state, std::fmax(capillary_cutoff(prm), prm.terms_cutoff),
-                           PairPass::force_pass),
+               count_pairs(lat.cells, lat.state, capillary_cutoff(prm), PairPass::force_pass),
                lat.cells);
 }
 
