@@ -2,6 +2,7 @@
 
 #include "scene/utf8_check.hpp"
 
+#include "core/toml_text.hpp"
 #include "scene/scene_toml.hpp"
 
 #include <toml.hpp>
@@ -74,7 +75,8 @@ void require_distinct(const Table& t, const std::string& key, const std::vector<
 }
 
 void read_quasi_static(const Table& study, StudyConfig& c) {
-  const Table q = study.table("quasi_static", "[study.quasi_static]", {"speed", "travel", "hold"});
+  const Table q = study.table("quasi_static", "[study.quasi_static]",
+                              {"speed", "travel", "hold", "rest_branches"});
   if (!q.present()) return;
   if (q.has("travel"))
     q.fail("travel",
@@ -83,6 +85,7 @@ void read_quasi_static(const Table& study, StudyConfig& c) {
   c.quasi_static.enabled = true;
   c.quasi_static.speed = q.real("speed", Range::positive(), "m/s");
   c.quasi_static.hold = q.real("hold", Range::positive(), "s");
+  c.quasi_static.one_rest_branch = q.choice("rest_branches", {"each", "one"}, "each") == "one";
 }
 
 void read_steady(const Table& study, StudyConfig& c) {
@@ -98,12 +101,12 @@ StudyConfig interpret(const toml::value& root, const detail::ReadContext& ctx) {
   StudyConfig c;
   c.file = ctx.file;
   const Table top(ctx, &root, "", "the top level", {"study"});
-  const Table study = top.table("study", "[study]",
-                                {"name",          "scene",      "jobs",        "threads",
-                                 "probes",        "motion",     "viscosity",   "surface_tension",
-                                 "relax",         "ramp",       "speeds",      "travel",
-                                 "max_move_time", "directions", "interfacial", "quasi_static",
-                                 "steady",        "window",     "slip_probe",  "set"});
+  const Table study = top.table(
+      "study", "[study]",
+      {"name",         "scene",           "jobs",       "threads",     "probes",       "motion",
+       "viscosity",    "surface_tension", "relax",      "ramp",        "speeds",       "travel",
+       "speed_travel", "max_move_time",   "directions", "interfacial", "quasi_static", "steady",
+       "window",       "slip_probe",      "set"});
   if (!study.present()) top.fail("study", "missing: a study file is one [study] table");
 
   c.name = study.string("name", std::filesystem::path(ctx.file).stem().string());
@@ -130,6 +133,10 @@ StudyConfig interpret(const toml::value& root, const detail::ReadContext& ctx) {
   c.speeds = positive_numbers(study, "speeds", "m/s");
   require_distinct(study, "speeds", c.speeds);
   c.travel = study.real("travel", Range::positive(), "m");
+  c.speed_travel = study.real("speed_travel", Range::positive(), "m", c.travel);
+  if (c.speed_travel < c.travel)
+    study.fail("speed_travel", "expected at least `travel` (" + toml_float(c.travel) +
+                                   " m): every run moves the substrate at least that far");
   if (study.has("max_move_time"))
     study.fail("max_move_time",
                "removed: every run moves the substrate `travel` metres (at "

@@ -19,6 +19,9 @@ struct QuasiStaticSettings {
   bool enabled = false;
   double speed = 0;  // m/s (the protocol: at most max_quasi_static_speed)
   double hold = 0;   // s of rest after the move
+  // One rest branch for every `interfacial` setting (with the first one) instead of one each:
+  // at rest the interfacial force has no relative velocity to act on (docs/study.md).
+  bool one_rest_branch = false;
 };
 
 // The slowest substrate a quasi-static run may use (m/s): 0.3 mm/s.
@@ -40,7 +43,8 @@ struct StudyConfig {
   double relax = 0;                 // s at rest before the substrate moves
   double ramp = 0;                  // s, linear ramp of the substrate velocity
   std::vector<double> speeds;       // m/s, substrate speed magnitudes
-  double travel = 0;  // m of substrate travel of every run (>= min_travel_spacings L0)
+  double travel = 0;        // m of substrate travel of every run (>= min_travel_spacings L0)
+  double speed_travel = 0;  // m of the speed runs (>= travel): their meniscus may need longer
   std::vector<StudyDirection> directions;
   std::vector<bool> interfacial;  // with (true) / without (false) the interfacial viscous force
   QuasiStaticSettings quasi_static;

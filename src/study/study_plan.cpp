@@ -30,9 +30,11 @@ std::string speed_label(double v) {
   return text;
 }
 
-// The moving phase of a run at `speed`: the travel at full speed plus half the ramp.
-double moving_time(const StudyConfig& c, double speed) {
-  return std::fmax(c.travel / speed + 0.5 * c.ramp, c.ramp);
+// The moving phase of a run at `speed`: its travel at full speed plus half the ramp (the
+// quasi-static runs and the rest branches move `travel`, the speed runs `speed_travel`).
+double moving_time(const StudyConfig& c, double speed, bool quasi_static) {
+  const double travel = quasi_static ? c.travel : c.speed_travel;
+  return std::fmax(travel / speed + 0.5 * c.ramp, c.ramp);
 }
 
 StudyRun make_run(const StudyConfig& c, StudyDirection d, bool interfacial, double speed,
@@ -43,7 +45,7 @@ StudyRun make_run(const StudyConfig& c, StudyDirection d, bool interfacial, doub
   r.quasi_static = quasi_static;
   r.speed = speed;
   r.motion_start = c.relax;
-  r.motion_stop = c.relax + moving_time(c, speed);
+  r.motion_stop = c.relax + moving_time(c, speed, quasi_static);
   r.end = r.motion_stop + (quasi_static ? c.quasi_static.hold : 0.0);
   r.name = std::string(direction_name(d)) + (interfacial ? "_eta_" : "_noeta_") +
            (quasi_static ? std::string("quasi_static") : speed_label(speed));
@@ -69,7 +71,7 @@ StudyRun make_run(const StudyConfig& c, StudyDirection d, bool interfacial, doub
 void set_lattice_window(const StudyConfig& c, double spacing, StudyRun& r) {
   if (r.rest || !(r.speed > 0) || !(spacing > 0)) return;
   const double period = spacing / r.speed;
-  const double constant_part = moving_time(c, r.speed) - c.ramp;
+  const double constant_part = moving_time(c, r.speed, r.quasi_static) - c.ramp;
   int periods = std::max(2, static_cast<int>(std::ceil(c.window / period - 1e-9)));
   if (periods * period > constant_part)
     periods = static_cast<int>(std::floor(constant_part / period + 1e-9));
@@ -125,17 +127,18 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
            "no [[velocity_profile]] probe named '" + c.slip_probe + "' in " + c.scene);
   }
   // Every window must fit the phase it averages: the relaxation, the constant-speed part of the
-  // fastest run, the hold.
-  double fastest = 0;
-  for (double v : c.speeds) fastest = std::fmax(fastest, v);
-  if (c.quasi_static.enabled) fastest = std::fmax(fastest, c.quasi_static.speed);
-  const double shortest = std::fmin(c.relax, moving_time(c, fastest) - c.ramp);
+  // shortest move, the hold.
+  double shortest_move = 1e300;
+  for (double v : c.speeds) shortest_move = std::fmin(shortest_move, moving_time(c, v, false));
+  if (c.quasi_static.enabled)
+    shortest_move = std::fmin(shortest_move, moving_time(c, c.quasi_static.speed, true));
+  const double shortest = std::fmin(c.relax, shortest_move - c.ramp);
   if (c.window > shortest || (c.quasi_static.enabled && c.window > c.quasi_static.hold))
     fail(c, "window",
          "expected a window (" + toml_float(c.window) +
              " s) no longer than the "
-             "relaxation, the constant-speed part of the fastest run (" +
-             toml_float(moving_time(c, fastest) - c.ramp) + " s) and the hold");
+             "relaxation, the constant-speed part of the shortest move (" +
+             toml_float(shortest_move - c.ramp) + " s) and the hold");
 
   const bool has_interfacial = scene.has_table("interfacial_viscosity");
   std::vector<StudyRun> runs;
@@ -145,9 +148,11 @@ std::vector<StudyRun> plan_study(const StudyConfig& c) {
         runs.push_back(make_run(c, d, with, c.quasi_static.speed, true, has_interfacial));
       for (double v : c.speeds) runs.push_back(make_run(c, d, with, v, false, has_interfacial));
     }
-  // The rest branches: the substrate still for as long as a quasi-static run lasts.
+  // The rest branches: the substrate still for as long as a quasi-static run lasts; one per
+  // interfacial setting, or one with the first setting for all.
   if (c.quasi_static.enabled)
     for (bool with : c.interfacial) {
+      if (c.quasi_static.one_rest_branch && with != c.interfacial.front()) continue;
       StudyRun r =
           make_run(c, c.directions.front(), with, c.quasi_static.speed, true, has_interfacial);
       r.quasi_static = false;

@@ -42,8 +42,10 @@ std::vector<StudyFit> fit_study(const std::vector<StudyRunResult>& results,
       f.theta_s_source = "relaxed";
       const StudyRunResult *qs = nullptr, *rest = nullptr;
       for (const auto& r : results) {
-        if (!r.measured.measured || r.run.interfacial != with) continue;
-        if (r.run.rest) rest = &r;
+        if (!r.measured.measured) continue;
+        if (r.run.rest && (r.run.interfacial == with || config.quasi_static.one_rest_branch))
+          rest = &r;
+        if (r.run.interfacial != with) continue;
         if (r.run.quasi_static && r.run.direction == d) qs = &r;
       }
       if (qs) {
@@ -132,8 +134,8 @@ std::string describe_study(const StudyConfig& c) {
     << "\nsurface_tension = " << toml_float(c.surface_tension)
     << "\nrelax = " << toml_float(c.relax) << "\nramp = " << toml_float(c.ramp)
     << "\nspeeds = " << list(c.speeds) << "\ntravel = " << toml_float(c.travel)
-    << "\nwindow = " << toml_float(c.window) << "\nslip_probe = " << toml_string(c.slip_probe)
-    << "\nset = [";
+    << "\nspeed_travel = " << toml_float(c.speed_travel) << "\nwindow = " << toml_float(c.window)
+    << "\nslip_probe = " << toml_string(c.slip_probe) << "\nset = [";
   for (std::size_t i = 0; i < c.set.size(); ++i) o << (i ? ", " : "") << toml_string(c.set[i]);
   o << "]\ndirections = [";
   for (std::size_t i = 0; i < c.directions.size(); ++i)
@@ -145,7 +147,8 @@ std::string describe_study(const StudyConfig& c) {
   std::string text = o.str();
   if (c.quasi_static.enabled)
     text += "\n[study.quasi_static]\nspeed = " + toml_float(c.quasi_static.speed) +
-            "\nhold = " + toml_float(c.quasi_static.hold) + "\n";
+            "\nhold = " + toml_float(c.quasi_static.hold) +
+            "\nrest_branches = " + (c.quasi_static.one_rest_branch ? "\"one\"" : "\"each\"") + "\n";
   text += "\n[study.steady]\ntolerance = " + toml_float(c.steady_tolerance) + "\n";
   return text;
 }

@@ -203,6 +203,45 @@ TEST(StudyAnalysis, CreepIsRemovedAndWrongSidePointsAreLeftOut) {
   EXPECT_DOUBLE_EQ(h[0].error, std::sqrt(2.0) * 1.3);
 }
 
+// With rest_branches = "one" the single rest branch (run with eta*) gives its drift to the fits
+// of both settings; with one rest branch each, the setting without a branch keeps theta_s as held.
+TEST(StudyAnalysis, OneRestBranchServesEverySetting) {
+  StudyConfig c = config();
+  c.interfacial = {true, false};
+  std::vector<StudyRunResult> results;
+  for (bool with : c.interfacial) {
+    StudyRunResult qs;
+    qs.run.interfacial = with;
+    qs.run.quasi_static = true;
+    qs.run.name = with ? "advancing_eta_qs" : "advancing_noeta_qs";
+    qs.measured.measured = true;
+    qs.measured.theta_end.mean = 67.0;
+    results.push_back(qs);
+  }
+  StudyRunResult rest;
+  rest.run.rest = true;
+  rest.run.interfacial = true;
+  rest.run.name = "rest_eta";
+  rest.measured.measured = true;
+  rest.measured.theta_end.mean = 65.5;  // drifted +0.5 from the relaxed 65
+  results.push_back(rest);
+  RelaxedAngle relaxed;
+  relaxed.theta.mean = 65.0;
+  c.quasi_static.one_rest_branch = true;
+  const std::vector<StudyFit> shared = fit_study(results, c, relaxed);
+  ASSERT_EQ(shared.size(), 2u);
+  for (const StudyFit& f : shared) {
+    EXPECT_DOUBLE_EQ(f.creep, 0.5) << f.interfacial;
+    EXPECT_DOUBLE_EQ(f.theta_s, 66.5) << f.interfacial;
+  }
+  c.quasi_static.one_rest_branch = false;
+  const std::vector<StudyFit> each = fit_study(results, c, relaxed);
+  ASSERT_EQ(each.size(), 2u);
+  EXPECT_DOUBLE_EQ(each[0].theta_s, 66.5);  // with eta*: its own rest branch
+  EXPECT_DOUBLE_EQ(each[1].creep, 0.0);     // without: no rest branch of its own
+  EXPECT_DOUBLE_EQ(each[1].theta_s, 67.0);
+}
+
 // Four blocks of equal means give zero error; blocks of 0, 0, 1, 1 give the standard error of
 // their means, sqrt(1/3 / 4).
 TEST(StudyAnalysis, BlockStandardError) {

@@ -73,6 +73,8 @@ TEST(StudyFile, ValidFileWithDefaults) {
   EXPECT_EQ(c.quasi_static.hold, 0.01);
   EXPECT_EQ(c.quasi_static.speed, 2e-4);
   EXPECT_EQ(c.travel, 2e-4);
+  EXPECT_EQ(c.speed_travel, 2e-4);  // the speed runs move `travel` unless told
+  EXPECT_FALSE(c.quasi_static.one_rest_branch);
   EXPECT_EQ(c.window, 0.004);
   EXPECT_TRUE(c.slip_probe.empty());
   EXPECT_TRUE(c.set.empty());
@@ -139,6 +141,17 @@ TEST(StudyFile, UnknownKeyAndBadTables) {
       error_of(valid + "[study.quasi_static]\nspeed = 2e-4\ntravel = 2e-5\nhold = 0.01\n", &path);
   EXPECT_NE(qs.find(path + ":15: key 'study.quasi_static.travel': removed"), std::string::npos)
       << qs;
+  // The speed runs move at least `travel`; the rest branches are "each" or "one".
+  const std::string short_travel =
+      error_of(replace(valid, "window =", "speed_travel = 1e-4\nwindow ="), &path);
+  EXPECT_NE(short_travel.find(path + ":10: key 'study.speed_travel': expected at least `travel`"),
+            std::string::npos)
+      << short_travel;
+  const std::string branches = error_of(
+      valid + "[study.quasi_static]\nspeed = 2e-4\nhold = 0.01\nrest_branches = \"two\"\n", &path);
+  EXPECT_NE(branches.find(path + ":16: key 'study.quasi_static.rest_branches'"), std::string::npos)
+      << branches;
+  EXPECT_NE(branches.find("\"each\""), std::string::npos) << branches;
   const std::string set =
       error_of(replace(valid, "window =", "set = [\"time.safety\"]\nwindow ="), &path);
   EXPECT_NE(set.find(path + ":10: key 'study.set[0]': expected a \"key=value\" override"),
@@ -151,6 +164,19 @@ TEST(StudyFile, UnknownKeyAndBadTables) {
   EXPECT_EQ(syntax.rfind(path + ": TOML syntax", 0), 0u) << syntax;
 }
 
+// The start of a study of the smoke scene (L0 = 50 um): relaxed for 4 ms, a 0.5 ms ramp.
+std::string smoke_study_start() {
+  return R"([study]
+scene = ")" +
+         capsph::testing::repository_path("tests/study/smoke_scene.toml") + R"("
+probes = ["left", "right"]
+viscosity = 0.1
+surface_tension = 0.073
+relax = 0.004
+ramp = 5e-4
+)";
+}
+
 }  // namespace
 
 // The theta_d window of a moving run is whole stick-slip periods L0 / v (study/study_plan.hpp):
@@ -158,16 +184,7 @@ TEST(StudyFile, UnknownKeyAndBadTables) {
 // L0 = 50 um; travel 0.2 mm (4 L0), ramp 0.5 ms, window 4 ms.
 TEST(StudyFile, ThetaDWindowsAreWholeLatticePeriods) {
   capsph::testing::TempDir dir;
-  const std::string path = write(dir, R"([study]
-name = "periods"
-scene = ")" + capsph::testing::repository_path("tests/study/smoke_scene.toml") +
-                                          R"("
-probes = ["left", "right"]
-viscosity = 0.1
-surface_tension = 0.073
-relax = 0.004
-ramp = 5e-4
-speeds = [3e-2, 9.49e-3, 3e-3]
+  const std::string path = write(dir, smoke_study_start() + R"(speeds = [3e-2, 9.49e-3, 3e-3]
 travel = 2e-4
 window = 0.004
 directions = ["advancing"]
@@ -192,4 +209,44 @@ hold = 0.004
   // The rest branch does not move: the plain window.
   EXPECT_EQ(by_name.at("rest_eta")->lattice_period, 0.0);
   EXPECT_EQ(by_name.at("rest_eta")->window_periods, 0);
+}
+
+// speed_travel moves the speed runs further than `travel` and leaves the quasi-static runs and the
+// rest branch at `travel`; rest_branches = "one" plans a single rest branch, with the first
+// interfacial setting, for every setting (docs/study.md). The scene's L0 = 50 um, ramp 0.5 ms.
+TEST(StudyFile, SpeedRunsTravelFurtherAndOneRestBranchServesAll) {
+  capsph::testing::TempDir dir;
+  const std::string path = write(dir, smoke_study_start() + R"(speeds = [3e-2, 3e-3]
+travel = 2e-4
+speed_travel = 6e-4
+window = 0.004
+directions = ["advancing", "receding"]
+interfacial = [true, false]
+
+[study.quasi_static]
+speed = 3e-4
+hold = 0.004
+rest_branches = "one"
+)");
+  const std::vector<capsph::StudyRun> runs = capsph::plan_study(read_study_file(path));
+  std::map<std::string, const capsph::StudyRun*> by_name;
+  int rest_branches = 0;
+  for (const auto& r : runs) {
+    by_name[r.name] = &r;
+    rest_branches += r.rest ? 1 : 0;
+  }
+  // T = travel / speed + ramp / 2 after the relaxation (docs/study.md, Runs).
+  EXPECT_NEAR(by_name.at("receding_noeta_v0.03")->motion_stop, 0.004 + 6e-4 / 3e-2 + 2.5e-4, 1e-15);
+  EXPECT_NEAR(by_name.at("advancing_eta_v0.003")->motion_stop, 0.004 + 6e-4 / 3e-3 + 2.5e-4, 1e-15);
+  const double quasi_static_stop = 0.004 + 2e-4 / 3e-4 + 2.5e-4;
+  EXPECT_NEAR(by_name.at("advancing_eta_quasi_static")->motion_stop, quasi_static_stop, 1e-15);
+  EXPECT_NEAR(by_name.at("receding_noeta_quasi_static")->end, quasi_static_stop + 0.004, 1e-15);
+  // 30 mm/s: 12 periods of 1.67 ms fit the 20 ms at full speed; 3 are the fewest as long as 4 ms.
+  EXPECT_EQ(by_name.at("receding_noeta_v0.03")->window_periods, 3);
+  // One rest branch, with the interfacial force (the first setting), as long as a quasi-static run.
+  ASSERT_EQ(rest_branches, 1);
+  ASSERT_EQ(by_name.count("rest_eta"), 1u);
+  EXPECT_TRUE(by_name.at("rest_eta")->interfacial);
+  EXPECT_NEAR(by_name.at("rest_eta")->end, quasi_static_stop + 0.004, 1e-15);
+  EXPECT_EQ(by_name.count("rest_noeta"), 0u);
 }
