@@ -41,6 +41,27 @@ foreach(source ${capsph_test_sources})
   capsph_add_test(${name} ${source})
 endforeach()
 
+# The test binaries whose own code instantiates capsph kernels for the device (the others call
+# the library's compiled stages, or run on the host). In a CUDA build, the target
+# capsph_device_tests builds these alone: the test command's CUDA step compiles them, the library
+# and the program, and checks that each holds capsph device code (scripts/build_cuda; the rest
+# compile no device code of their own: docs/cuda.md, "Its time budget"). A new test with
+# kernels of its own goes here.
+set(capsph_tests_with_device_code
+    test_cell_list test_csf_operator test_extrapolated_wall_pressure test_momentum_pairs
+    test_partner_data test_particle_state test_smooth_interfacial_viscosity test_smoothing_kernels
+    test_summation_density)
+if(CAPSPH_HAVE_CUDA)
+  add_custom_target(capsph_device_tests)
+  add_dependencies(capsph_device_tests ${capsph_tests_with_device_code})
+  set(device_tests "")
+  foreach(name ${capsph_tests_with_device_code})
+    string(APPEND device_tests "$<TARGET_FILE:${name}> ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${name}.dir\n")
+  endforeach()
+  # Each line: the binary, and the folder of its own objects (scripts/build_cuda reads them).
+  file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/device_tests.txt CONTENT "${device_tests}")
+endif()
+
 # The capsph program end to end: every case for a few steps (its output checked as ParaView
 # would read it) and the malformed-scene corpus (exit code 2, the file named, no output).
 file(GLOB capsph_cases CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.toml)
