@@ -139,8 +139,8 @@ add_test(NAME cli.choose
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_choose.py
                  $<TARGET_FILE:capsph> ${CMAKE_SOURCE_DIR}/data/tradeoff_table.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_choose)
-# Both study presets are read and planned (every run's scene with its overrides) without running.
-foreach(preset quick paper)
+# The study presets are read and planned (every run's scene with its overrides) without running.
+foreach(preset quick quick_no_slip paper)
   add_test(NAME cli.study_preset.${preset}
            COMMAND $<TARGET_FILE:capsph> study ${CMAKE_SOURCE_DIR}/cases/study_${preset}.toml
                    --check)
