@@ -272,7 +272,7 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
     const SeriesTable rest_series = read_series((runs_dir / rest.run.name / "series.csv").string());
     for (StudyRunResult& res : results)
       if (res.measured.measured && !res.run.rest &&
-          (config.quasi_static.one_rest_branch || res.run.interfacial == rest.run.interfacial)) {
+          rest_branch_serves(config, rest.run, res.run.interfacial)) {
         const double drift = mean_probe_angle(rest_series, config.probes, res.measured.theta.begin,
                                               res.measured.theta.end);
         if (std::isfinite(drift)) res.measured.creep = drift - relaxed.theta.mean;

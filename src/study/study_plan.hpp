@@ -52,6 +52,12 @@ std::vector<StudyRun> plan_study(const StudyConfig& config);
 // than two decades. Printed and written to the summary; the study runs anyway.
 std::vector<std::string> study_protocol_warnings(const StudyConfig& config);
 
+// Whether `run`, a rest branch, measures the creep of the runs with the interfacial setting
+// `interfacial`: those of its own setting, or of every setting under rest_branches = "one".
+inline bool rest_branch_serves(const StudyConfig& config, const StudyRun& run, bool interfacial) {
+  return run.rest && (config.quasi_static.one_rest_branch || run.interfacial == interfacial);
+}
+
 // The shared relaxation: the base scene at rest until `relax`, the interfacial force as the
 // scene has it (it only slows the approach to rest: the walls do not move).
 StudyRun plan_relaxation(const StudyConfig& config);

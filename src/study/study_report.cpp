@@ -43,10 +43,8 @@ std::vector<StudyFit> fit_study(const std::vector<StudyRunResult>& results,
       const StudyRunResult *qs = nullptr, *rest = nullptr;
       for (const auto& r : results) {
         if (!r.measured.measured) continue;
-        if (r.run.rest && (r.run.interfacial == with || config.quasi_static.one_rest_branch))
-          rest = &r;
-        if (r.run.interfacial != with) continue;
-        if (r.run.quasi_static && r.run.direction == d) qs = &r;
+        if (rest_branch_serves(config, r.run, with)) rest = &r;
+        if (r.run.interfacial == with && r.run.quasi_static && r.run.direction == d) qs = &r;
       }
       if (qs) {
         f.theta_s = qs->measured.theta_end.mean;
