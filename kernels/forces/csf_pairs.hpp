@@ -78,6 +78,28 @@ struct CsfPairSums {
   }
 };
 
+// What the three passes share: the kernel, the positions and the cache they read, and where
+// their sums go. Every pass is a pair term over the fluid pairs within the kernel's support.
+template <class Kernel, class MemorySpace, class PairArithmetic, int sum_width>
+struct CsfPass : CsfPairSums<MemorySpace, PairArithmetic, sum_width> {
+  using S = PairArithmetic;
+  static constexpr int width = sum_width;
+  static constexpr bool zero_beyond_cutoff = true;  // W and grad W are
+  using RealView = Kokkos::View<Real*, MemorySpace>;
+
+  Kernel kernel;
+  RealView x, y;
+  CsfField<MemorySpace> f;
+
+  CsfPass(const Kernel& k, const RealView& x_, const RealView& y_, const CsfField<MemorySpace>& f_,
+          const RealView (&out_)[sum_width])
+      : kernel(k), x(x_), y(y_), f(f_) {
+    for (int c = 0; c < sum_width; ++c) this->out[c] = out_[c];
+  }
+
+  KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
+};
+
 // Before the first pass: V_i, and the sums zeroed.
 template <class MemorySpace>
 struct CsfStart {
@@ -93,25 +115,13 @@ struct CsfStart {
 
 // First pass: n_i = sum_j V_j grad_i W_ij; j takes V_i grad_j W_ji = -V_i grad_i W_ij.
 template <class Kernel, class MemorySpace, class PairArithmetic = Real>
-struct ColourGradientPairs : CsfPairSums<MemorySpace, PairArithmetic, 2> {
-  using S = PairArithmetic;
-  static constexpr int width = 2;
-  static constexpr bool zero_beyond_cutoff = true;  // grad W is
-  using RealView = Kokkos::View<Real*, MemorySpace>;
-
-  Kernel kernel;
-  RealView x, y;
-  CsfField<MemorySpace> f;
-
+struct ColourGradientPairs : CsfPass<Kernel, MemorySpace, PairArithmetic, 2> {
+  using Pass = CsfPass<Kernel, MemorySpace, PairArithmetic, 2>;
+  using Pass::f, Pass::kernel, Pass::x, Pass::y;
+  using typename Pass::RealView, typename Pass::S;
   ColourGradientPairs(const Kernel& k, const RealView& x_, const RealView& y_,
                       const CsfField<MemorySpace>& f_)
-      : CsfPairSums<MemorySpace, PairArithmetic, 2>{{f_.nx, f_.ny}},
-        kernel(k),
-        x(x_),
-        y(y_),
-        f(f_) {}
-
-  KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
+      : Pass(k, x_, y_, f_, {f_.nx, f_.ny}) {}
 
   struct Own {
     Real xi, yi;
@@ -146,25 +156,13 @@ struct CsfSmoothingStart {
 // Second pass: the Shepard smoothing of the gradient, V_j W_ij (n_j, 1) to i, V_i W_ij (n_i, 1)
 // to j.
 template <class Kernel, class MemorySpace, class PairArithmetic = Real>
-struct GradientSmoothingPairs : CsfPairSums<MemorySpace, PairArithmetic, 3> {
-  using S = PairArithmetic;
-  static constexpr int width = 3;
-  static constexpr bool zero_beyond_cutoff = true;  // W is
-  using RealView = Kokkos::View<Real*, MemorySpace>;
-
-  Kernel kernel;
-  RealView x, y;
-  CsfField<MemorySpace> f;
-
+struct GradientSmoothingPairs : CsfPass<Kernel, MemorySpace, PairArithmetic, 3> {
+  using Pass = CsfPass<Kernel, MemorySpace, PairArithmetic, 3>;
+  using Pass::f, Pass::kernel, Pass::x, Pass::y;
+  using typename Pass::RealView, typename Pass::S;
   GradientSmoothingPairs(const Kernel& k, const RealView& x_, const RealView& y_,
                          const CsfField<MemorySpace>& f_)
-      : CsfPairSums<MemorySpace, PairArithmetic, 3>{{f_.sx, f_.sy, f_.sw}},
-        kernel(k),
-        x(x_),
-        y(y_),
-        f(f_) {}
-
-  KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
+      : Pass(k, x_, y_, f_, {f_.sx, f_.sy, f_.sw}) {}
 
   struct Own {
     Real xi, yi;
@@ -209,25 +207,13 @@ struct CsfUnitNormal {
 // Third pass, over the pairs where both have a normal: D_i and T_i (header). The divergence
 // share is symmetric: (nhat_i - nhat_j) . grad_j W_ji = (nhat_j - nhat_i) . grad_i W_ij.
 template <class Kernel, class MemorySpace, class PairArithmetic = Real>
-struct CurvaturePairs : CsfPairSums<MemorySpace, PairArithmetic, 2> {
-  using S = PairArithmetic;
-  static constexpr int width = 2;
-  static constexpr bool zero_beyond_cutoff = true;  // W and grad W are
-  using RealView = Kokkos::View<Real*, MemorySpace>;
-
-  Kernel kernel;
-  RealView x, y;
-  CsfField<MemorySpace> f;
-
+struct CurvaturePairs : CsfPass<Kernel, MemorySpace, PairArithmetic, 2> {
+  using Pass = CsfPass<Kernel, MemorySpace, PairArithmetic, 2>;
+  using Pass::f, Pass::kernel, Pass::x, Pass::y;
+  using typename Pass::RealView, typename Pass::S;
   CurvaturePairs(const Kernel& k, const RealView& x_, const RealView& y_,
                  const CsfField<MemorySpace>& f_)
-      : CsfPairSums<MemorySpace, PairArithmetic, 2>{{f_.divergence, f_.band_weight}},
-        kernel(k),
-        x(x_),
-        y(y_),
-        f(f_) {}
-
-  KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
+      : Pass(k, x_, y_, f_, {f_.divergence, f_.band_weight}) {}
 
   struct Own {
     Real xi, yi;
