@@ -5,6 +5,7 @@
 // with_smoothing_kernel() is the single place a scene's choice picks the instantiation.
 #include "smoothing/cubic_spline.hpp"
 #include "smoothing/gaussian.hpp"
+#include "smoothing/smoothing_kernel_kind.hpp"
 #include "smoothing/wendland_c2.hpp"
 
 #include <cmath>
@@ -12,8 +13,6 @@
 #include <string>
 
 namespace capsph {
-
-enum class SmoothingKernelKind { gaussian, cubic_spline, wendland_c2 };
 
 inline SmoothingKernelKind parse_smoothing_kernel(const std::string& name) {
   if (name == GaussianKernel::name) return SmoothingKernelKind::gaussian;

@@ -10,16 +10,13 @@
 // in a bounded direction a particle beyond the domain is *flagged* (CellList::build reports it,
 // and the solver stops with a diagnosis) and binned into the nearest edge cell, so no index is
 // ever out of range.
+#include "core/box.hpp"
 #include "core/kokkos_compat.hpp"
 #include "core/types.hpp"
 
 #include <string>
 
 namespace capsph {
-
-struct Box {
-  Real xmin = 0, ymin = 0, xmax = 0, ymax = 0;
-};
 
 struct CellGrid {
   Real x0 = 0, y0 = 0;              // lower corner of the domain

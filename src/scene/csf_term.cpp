@@ -6,6 +6,7 @@
 // per-particle cache (CsfField) is its own, sized at the first evaluation and refilled at every
 // one.
 #include "forces/csf_pairs.hpp"
+#include "smoothing/smoothing_kernel.hpp"
 #include "scene/scene_toml.hpp"
 #include "scene/physics_term.hpp"
 

@@ -4,10 +4,10 @@
 //
 // The reader (scene_reader.hpp) fills and validates this; the particle builder turns blocks and
 // walls into particles; the solver reads only this struct, never the TOML.
-#include "core/types.hpp"
-#include "neighbours/cell_grid.hpp"
+#include "core/box.hpp"
 #include "core/precision.hpp"
-#include "smoothing/smoothing_kernel.hpp"
+#include "core/types.hpp"
+#include "smoothing/smoothing_kernel_kind.hpp"
 
 #include <array>
 #include <memory>

@@ -4,6 +4,7 @@
 #include "scene/scene_boundary.hpp"
 #include "scene/scene_toml.hpp"
 #include "scene/physics_term.hpp"
+#include "smoothing/smoothing_kernel.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -14,6 +14,7 @@
 #include "scene/scene_toml.hpp"
 #include "scene/utf8_check.hpp"
 #include "scene/term_registry.hpp"
+#include "smoothing/smoothing_kernel.hpp"
 
 #include <cerrno>
 #include <cmath>

@@ -8,6 +8,7 @@
 #include "neighbours/cell_list.hpp"
 #include "neighbours/contact_lists.hpp"
 #include "scene/scene.hpp"
+#include "smoothing/smoothing_kernel.hpp"
 #include "state/particle_state.hpp"
 
 #include <memory>

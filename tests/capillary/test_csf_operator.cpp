@@ -13,6 +13,7 @@
 #include "scene/scene_reader.hpp"
 #include "support/backends.hpp"
 #include "forces/csf_pairs.hpp"
+#include "smoothing/gaussian.hpp"
 #include "scene/physics_term.hpp"
 
 #include <cmath>
