@@ -139,3 +139,13 @@ add_executable(capsph ${capsph_app_sources})
 target_link_libraries(capsph PRIVATE capsph_core CLI11::CLI11)
 capsph_set_warnings(capsph)
 set_target_properties(capsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# In a CUDA build, scripts/build_cuda lists the sources that include no Kokkos header: they have
+# no device code, so the host compiler alone compiles them (nvcc_wrapper --host-only; docs/cuda.md,
+# "Its time budget"). A build without the list compiles every file through nvcc.
+set(capsph_host_only_list ${CMAKE_BINARY_DIR}/host_only_sources.txt)
+if(CAPSPH_HAVE_CUDA AND EXISTS ${capsph_host_only_list})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${capsph_host_only_list})
+  file(STRINGS ${capsph_host_only_list} capsph_host_only_sources)
+  set_source_files_properties(${capsph_host_only_sources} PROPERTIES COMPILE_OPTIONS --host-only)
+endif()

@@ -3,13 +3,6 @@
 # .serial entry also runs the tests that take no backend).
 find_package(GTest REQUIRED)
 
-# The CUDA build compiles the tests' host code at -O1 (this directory only) to fit the test
-# command's time budget (docs/cuda.md, "The CUDA build in the test command"); their device code
-# keeps nvcc's full optimisation, and the library and the program keep the build type's flags.
-if(CAPSPH_HAVE_CUDA)
-  string(REGEX REPLACE "-O[23]" "-O1" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
-endif()
-
 add_library(capsph_test_main OBJECT support/test_main.cpp)
 target_link_libraries(capsph_test_main PUBLIC capsph_core GTest::gtest)
 
