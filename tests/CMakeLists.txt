@@ -109,6 +109,12 @@ add_test(NAME cli.study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_smoke.sh $<TARGET_FILE:capsph>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_study)
 set_tests_properties(cli.study PROPERTIES PROCESSORS 2)
+# A study stopped by SIGTERM continues its interrupted runs from their checkpoints, to the
+# uninterrupted study's results bit for bit (tests/cli/study_resume.sh).
+add_test(NAME cli.study_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_resume.sh $<TARGET_FILE:capsph>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_study_resume)
+set_tests_properties(cli.study_resume PROPERTIES PROCESSORS 2)
 # The study over 2 MPI ranks (tests/cli/study_mpi.sh, docs/study.md): a failing rank reported
 # run by run, the study resumed, and the result equal to the single-process study bit for bit
 # (about 30 s). Without MPI in the build: the program says so, and refuses a launch of several

@@ -105,17 +105,19 @@ StudyInputs read_inputs(const StudyArguments& args) {
   return in;
 }
 
-// A `capsph run` child of the study's scene with the run's overrides.
+// A `capsph run` child of the study's scene with the run's overrides; with `resume`, the one
+// that continues the interrupted run in `dir` from its checkpoint (run_cache.hpp).
 ChildJob run_job(const StudyArguments& args, const StudyInputs& in, const StudyRun& run,
-                 const fs::path& dir, int threads, const fs::path& start_from) {
+                 const fs::path& dir, int threads, const fs::path& start_from,
+                 bool resume = false) {
   ChildJob job{run.name,
-               {"run", in.config.scene, "--out", dir.string(), "--quiet", "--threads",
-                std::to_string(threads)},
-               dir / "log.txt"};
+               {"run", in.config.scene, resume ? "--restart" : "--out", dir.string(), "--quiet",
+                "--threads", std::to_string(threads)},
+               dir / (resume ? "log_resumed.txt" : "log.txt")};
   auto add = [&job](std::initializer_list<std::string> words) {
     job.arguments.insert(job.arguments.end(), words);
   };
-  if (!start_from.empty()) add({"--start-from", start_from.string()});
+  if (!start_from.empty() && !resume) add({"--start-from", start_from.string()});
   if (!args.backend.empty()) add({"--backend", args.backend});
   for (const std::string& o : run.overrides) add({"--set", o});
   return job;
@@ -123,20 +125,26 @@ ChildJob run_job(const StudyArguments& args, const StudyInputs& in, const StudyR
 
 // Rank 0's part before the runs: the shared relaxation (unless its directory holds it), on every
 // core of this process, then which runs to run (the others are reused), their directories
-// cleared. Returns "run I J ..." (indices into the plan), or "stop CODE" when the study ends here.
+// cleared, except those of runs a signal interrupted, which continue from their checkpoints.
+// Returns "run I rJ ..." (indices into the plan, r: continued), or "stop CODE" when the study
+// ends here.
 std::string prepare(const StudyArguments& args, const StudyInputs& in, int jobs,
                     const fs::path& runs_dir, std::ostream& out) {
   const StudyConfig& config = in.config;
   ensure_directory(runs_dir);
   const fs::path relax_dir = runs_dir / in.relaxation.name;
   bool relaxed_anew = false;
-  if (!find_cached_run(relax_dir, in.scene_text, in.relax_parameters).reusable || args.force) {
+  const CachedRun relax = find_cached_run(relax_dir, in.scene_text, in.relax_parameters);
+  if (!relax.reusable || args.force) {
+    const bool resume = relax.resumable && !args.force;
     std::error_code ec;
-    fs::remove_all(relax_dir, ec);
+    if (!resume) fs::remove_all(relax_dir, ec);
     ensure_directory(relax_dir);
-    const ChildJob job = run_job(args, in, in.relaxation, relax_dir, config.threads * jobs, {});
-    out << "capsph study " << config.name << ": relaxing the scene to t = " << config.relax
-        << " s (" << relax_dir.string() << ")\n"
+    const ChildJob job =
+        run_job(args, in, in.relaxation, relax_dir, config.threads * jobs, {}, resume);
+    out << "capsph study " << config.name << ": "
+        << (resume ? "continuing the interrupted relaxation" : "relaxing the scene")
+        << " to t = " << config.relax << " s (" << relax_dir.string() << ")\n"
         << std::flush;
     const LaunchReport r = launch_children({job}, 1, "", nullptr, nullptr,
                                            [] { return StopSignalHandler::pending() != 0; });
@@ -155,9 +163,13 @@ std::string prepare(const StudyArguments& args, const StudyInputs& in, int jobs,
   std::string decision = "run";
   for (std::size_t i = 0; i < in.runs.size(); ++i) {
     const fs::path dir = runs_dir / in.runs[i].name;
-    if (find_cached_run(dir, in.scene_text, in.parameters[i]).reusable && !args.force &&
-        !relaxed_anew)
+    const CachedRun cached = find_cached_run(dir, in.scene_text, in.parameters[i]);
+    const bool keep = !args.force && !relaxed_anew;
+    if (cached.reusable && keep) continue;
+    if (cached.resumable && keep) {
+      decision += " r" + std::to_string(i);
       continue;
+    }
     // A stale or failed directory is replaced as a whole (old snapshots would mislead).
     std::error_code ec;
     fs::remove_all(dir, ec);
@@ -206,15 +218,20 @@ int run_study(const StudyRanks& ranks, const StudyArguments& args, const std::st
   std::vector<std::size_t> job_run;  // index into runs
   std::vector<ChildJob> jobs_to_run;
   std::vector<double> costs;  // simulated seconds after the relaxation
-  for (std::size_t i; decision >> i;) {
+  int resumed = 0;
+  for (std::string token; decision >> token;) {
+    const bool resume = token.front() == 'r';
+    const std::size_t i = std::stoul(resume ? token.substr(1) : token);
     job_run.push_back(i);
     jobs_to_run.push_back(
-        run_job(args, in, runs[i], runs_dir / runs[i].name, config.threads, relax_dir));
+        run_job(args, in, runs[i], runs_dir / runs[i].name, config.threads, relax_dir, resume));
     costs.push_back(runs[i].end - in.relaxation.end);
+    resumed += resume ? 1 : 0;
   }
   if (ranks.root())
     out << "capsph study " << config.name << ": " << runs.size() << " runs, " << jobs_to_run.size()
-        << " to run, " << jobs << " at once"
+        << " to run" << (resumed > 0 ? " (" + std::to_string(resumed) + " continued)" : "") << ", "
+        << jobs << " at once"
         << (ranks.size() > 1 ? " on each of " + std::to_string(ranks.size()) + " ranks" : "")
         << ", output " << out_dir.string() << "\n"
         << std::flush;

@@ -22,7 +22,8 @@ CachedRun find_cached_run(const std::filesystem::path& run_dir, const std::strin
   try {
     const toml::value v = toml::parse(record.string());
     const std::string status = toml::find<std::string>(v, "summary", "status");
-    if (status != "completed") {
+    const bool interrupted = status.rfind("interrupted", 0) == 0;
+    if (status != "completed" && !interrupted) {
       c.reason = "status: " + status;
       return c;
     }
@@ -38,6 +39,11 @@ CachedRun find_cached_run(const std::filesystem::path& run_dir, const std::strin
     if (toml::find<std::string>(v, "run", "code_version") != version_string() ||
         toml::find<std::string>(v, "run", "git_description") != git_description()) {
       c.reason = "written by another capsph build";
+      return c;
+    }
+    if (interrupted) {
+      c.resumable = std::filesystem::exists(run_dir / "checkpoint.h5", ec);
+      c.reason = c.resumable ? "interrupted, with its checkpoint" : "interrupted, no checkpoint";
       return c;
     }
     c.wall_time = toml::find<double>(v, "summary", "wall_time");
