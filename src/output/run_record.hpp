@@ -22,6 +22,13 @@ struct RunSummary {
   std::string end_time = iso8601_utc_now();
 };
 
+// How the status of a run a signal stopped begins (its checkpoint written): the study continues
+// such runs (study/run_cache.hpp).
+inline constexpr const char* interrupted_status = "interrupted";
+inline bool is_interrupted_status(const std::string& status) {
+  return status.rfind(interrupted_status, 0) == 0;
+}
+
 // The TOML text of the record: a [run] table (visit_run_info's entries) and a [summary] table.
 std::string run_record_toml(const RunInfo& info, const RunSummary& summary);
 

@@ -246,10 +246,10 @@ RunResult run_on(const Scene& scene, const RunOptions& options, std::ostream& lo
       write_run_checkpoint();
       result.end = RunEnd::interrupted;
       std::ostringstream status;
-      status << "interrupted by " << signal_name(result.signal) << " after step " << sim->steps()
-             << ", t = " << sim->time() << " s; checkpoint " << checkpoint_file.string()
-             << " (continue with: capsph run " << scene.file << " --restart " << out.string()
-             << ")";
+      status << interrupted_status << " by " << signal_name(result.signal) << " after step "
+             << sim->steps() << ", t = " << sim->time() << " s; checkpoint "
+             << checkpoint_file.string() << " (continue with: capsph run " << scene.file
+             << " --restart " << out.string() << ")";
       summary.status = status.str();
     } else {
       sample(true);

@@ -1,6 +1,7 @@
 #include "study/run_cache.hpp"
 
 #include "core/version.hpp"
+#include "output/run_record.hpp"
 
 #include <toml.hpp>
 
@@ -22,7 +23,7 @@ CachedRun find_cached_run(const std::filesystem::path& run_dir, const std::strin
   try {
     const toml::value v = toml::parse(record.string());
     const std::string status = toml::find<std::string>(v, "summary", "status");
-    const bool interrupted = status.rfind("interrupted", 0) == 0;
+    const bool interrupted = is_interrupted_status(status);
     if (status != "completed" && !interrupted) {
       c.reason = "status: " + status;
       return c;
