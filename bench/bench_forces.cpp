@@ -6,19 +6,19 @@
 //   and with artificial plus Morris laminar viscosity, on the all-fluid lattice (the solver's
 //   cells: half a support high, a quarter wide), by the gather (the GPU's) and the symmetric
 //   sweep (the CPU threads'); density and EOS come from one untimed pass of the scene's stages;
-// - the capillary stages (solver/stages/capillary_stages.hpp): the spline pair force, the
-//   Monaghan-Kajtar wall and the interfacial viscous force alone, and the three as a tube scene
-//   runs them, with cases/tube_quick.toml's parameters in units of L0 (pair range 6 L0, wall range
-//   2h = 2.6 L0, interfacial cut-off 2 L0), on a lattice whose bottom 6 rows (one pair-force
-//   range) are solid, with the grid the solver would make for the enabled terms
-//   (ForceParameters::max_cutoff: 6 L0 with the pair force, else 3.9 L0).
+// - the capillary terms' stages (scene/pair_force_term.cpp, scene/repulsive_wall_term.cpp,
+//   scene/interfacial_term.cpp): the spline pair force, the Monaghan-Kajtar wall and the
+//   interfacial viscous force alone, and the three as a tube scene runs them, with
+//   cases/tube_quick.toml's parameters in units of L0 (pair range 6 L0, wall range 2h = 2.6 L0,
+//   interfacial cut-off 2 L0), on a lattice whose bottom 6 rows (one pair-force range) are solid,
+//   with the grid the solver would make for the enabled terms (ForceParameters::max_cutoff:
+//   6 L0 with the pair force, else 3.9 L0).
 #include "kernel_launch.hpp"
 #include "lattice_setup.hpp"
 #include "forces/momentum_pairs.hpp"
 #include "scene/physics_term.hpp"
 #include "scene/scene_reader.hpp"
 #include "solver/force_stages.hpp"
-#include "solver/stages/capillary_stages.hpp"
 
 namespace {
 
@@ -29,12 +29,6 @@ using namespace capsph::bench;
 Kokkos::View<MaterialParams*, Space> make_materials() {
   const MaterialParams water = make_material_params(rest_density, 63, 7, 0, 1e-3);
   return device_view("capsph::bench::materials", std::vector<MaterialParams>{water, water});
-}
-
-// tube_quick's strengths (N/m): liquid-liquid 3.72e-2, liquid-wall 2.655e-2, wall-wall 0.
-Kokkos::View<Real*, Space> make_pair_strength() {
-  return device_view("capsph::bench::pair_strength",
-                     std::vector<Real>{3.72e-2, 2.655e-2, 2.655e-2, 0});
 }
 
 ForceParameters fluid_parameters(const bool artificial, const bool laminar) {
@@ -53,7 +47,7 @@ void run_fluid_forces(benchmark::State& st, const ForceParameters& prm,
   Lattice lat = make_lattice(static_cast<int>(st.range(0)));
   const auto materials = make_materials();
   const auto partners = make_partner_data<Exec>(materials, lat.state);
-  const auto ctx = stage_context(lat, materials, partners, make_pair_strength());
+  const auto ctx = stage_context(lat, materials, partners);
   for (const auto& stage : make_force_stages<Exec>(prm)) stage->run(ctx);  // rho and p
   auto& s = lat.state;
   Kokkos::View<Real*, Space> p_term("capsph::bench::p_over_rho2", s.size());
@@ -103,20 +97,10 @@ struct CapillaryTerms {
   bool pair, wall, interfacial;
 };
 
-ForceParameters capillary_parameters(const CapillaryTerms terms) {
-  ForceParameters prm = fluid_parameters(false, false);  // h and the kernel: max_cutoff()
-  prm.num_materials = 2;
-  if (terms.pair) {
-    prm.pair_shape = PairForceShape::spline;
-    prm.pair_range = 6 * lattice_spacing;
-  }
-  return prm;
-}
-
-// The wall force and the interfacial viscous force are self-owned terms
-// (scene/repulsive_wall_term.cpp, scene/interfacial_term.cpp): read from a scene with the
-// lattice's spacing and h, as a run reads them; K = 3 m^2/s^2, beta = 1, h_w = h;
-// eta* = 0.002 Pa s, L0^S = 2 L0, per pair.
+// The capillary terms read from a scene with the lattice's spacing and h, as a run reads them:
+// the spline pair force of range 6 L0 with tube_quick's strengths (N/m: liquid-liquid 3.72e-2,
+// liquid-wall 2.655e-2, wall-wall 0; materials 0 and 1 as the lattice has them); K = 3 m^2/s^2,
+// beta = 1, h_w = h; eta* = 0.002 Pa s, L0^S = 2 L0, per pair.
 Scene capillary_terms_scene(const CapillaryTerms terms, const Precision precision) {
   const std::string text = R"([domain]
 min = [0, 0]
@@ -132,6 +116,10 @@ end = 1
 name = "water"
 density = 1000
 sound_speed = 10
+[[material]]
+name = "wall"
+density = 1000
+sound_speed = 10
 [[block]]
 name = "water"
 material = "water"
@@ -139,20 +127,19 @@ min = [0, 0]
 max = [0.5, 0.5]
 )";
   std::string tables;
+  if (terms.pair)
+    tables +=
+        "[pair_force]\nshape = \"spline\"\nrange = 6e-3\n"
+        "[[pair_force.strength]]\na = \"water\"\nb = \"water\"\ns = 3.72e-2\n"
+        "[[pair_force.strength]]\na = \"water\"\nb = \"wall\"\ns = 2.655e-2\n";
   if (terms.wall) tables += "[repulsive_wall]\nstrength = 3.0\n";
   if (terms.interfacial) tables += "[interfacial_viscosity]\neta = 0.002\ncutoff = 2e-3\n";
   return parse_scene(text + tables, "bench_capillary_terms.toml");
 }
 
-// The largest cut-off of the enabled capillary terms (the pairs/s counter's).
-Real capillary_cutoff(const ForceParameters& prm) {
-  const Real pair = prm.pair_shape != PairForceShape::none ? prm.pair_range : Real(0);
-  return std::fmax(pair, prm.terms_cutoff);  // and the self-owned terms'
-}
-
 void run_capillary(benchmark::State& st, const CapillaryTerms terms,
                    const Precision precision = Precision::double_) {
-  ForceParameters prm = capillary_parameters(terms);
+  ForceParameters prm = fluid_parameters(false, false);  // h and the kernel: max_cutoff()
   prm.precision = precision;
   const Scene scene = capillary_terms_scene(terms, precision);
   for (const auto& term : scene.terms)
@@ -162,8 +149,7 @@ void run_capillary(benchmark::State& st, const CapillaryTerms terms,
   options.max_cutoff = prm.max_cutoff();
   Lattice lat = make_lattice(static_cast<int>(st.range(0)), options);
   const auto materials = make_materials();
-  const auto ctx = stage_context(lat, materials, make_partner_data<Exec>(materials, lat.state),
-                                 make_pair_strength());
+  const auto ctx = stage_context(lat, materials, make_partner_data<Exec>(materials, lat.state));
   // The scene's stages after density, EOS and momentum: the capillary ones.
   ForceStages<Exec> stages = make_force_stages<Exec>(prm);
   stages.erase(stages.begin(), stages.begin() + 3);
@@ -172,7 +158,7 @@ void run_capillary(benchmark::State& st, const CapillaryTerms terms,
     for (const auto& stage : stages) stage->run(ctx);
   });
   set_counters(st, lat.state.size(),
-               count_pairs(lat.cells, lat.state, capillary_cutoff(prm), PairPass::force_pass),
+               count_pairs(lat.cells, lat.state, prm.terms_cutoff, PairPass::force_pass),
                lat.cells);
 }
 

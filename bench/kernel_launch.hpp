@@ -14,17 +14,15 @@
 namespace capsph::bench {
 
 // The context a force stage runs in (kernels/forces/force_stage.hpp) over the lattice, its
-// materials, partner data and pair strengths.
+// materials and partner data.
 inline StageContext<Exec> stage_context(Lattice& lat, const MaterialTable<Space>& materials,
-                                        const PartnerData<Space>& partners,
-                                        const Kokkos::View<const Real*, Space>& strength) {
+                                        const PartnerData<Space>& partners) {
   return {lat.state,
           lat.cells.view(Segment::fluid),
           lat.cells.view(Segment::solid),
           lat.n_fluid,
           materials,
           partners,
-          strength,
           {},
           0,
           lat.contacts.fluid(),

@@ -24,8 +24,7 @@ struct StageContext {
   CellListView<Space> fluid, solid;
   int n_fluid;
   MaterialTable<Space> materials;
-  PartnerData<Space> partners;                     // filled for the state's current order
-  Kokkos::View<const Real*, Space> pair_strength;  // num_materials^2
+  PartnerData<Space> partners;  // filled for the state's current order
   MotionTable<Space> motions;
   Real time;  // of the state being evaluated
   // The fluid particles within the largest cut-off of a solid and the solids within it of the

@@ -1,9 +1,9 @@
 #include "analysis/drop_analysis.hpp"
 
 #include "analysis/interface_particles.hpp"
-#include "forces/pair_force_shapes.hpp"
 #include "neighbours/pair_loop.hpp"
 #include "output/profiling_region.hpp"
+#include "scene/pair_force_shape.hpp"
 #include "smoothing/smoothing_kernel.hpp"
 
 #include <algorithm>
@@ -47,13 +47,16 @@ struct PairVirial {
 
 // Mean total pressure of the core particles: P_i A_i = (1/4) sum_j r_ij . f_ij (half of each
 // pair's virial to each particle, 2D pressure = -trace/2 of the stress), A_i = m_i / rho_i.
+// pf null: the scene has no pair force (shape is then a placeholder, never evaluated).
 template <class Shape>
 Real core_virial_pressure(const ParticleState<Kokkos::HostSpace>& s, const Scene& scene,
-                          const std::vector<char>& core, const Shape& shape) {
-  const bool pair = scene.pair_force.shape != PairForceShape::none;
+                          const std::vector<char>& core, const PairForce* pf, const Shape& shape) {
+  const bool pair = pf != nullptr;
+  static const std::vector<Real> no_strength;
+  const std::vector<Real>& strength = pair ? pf->strength : no_strength;
   const Real h = scene.smoothing_length();
   const Real support = smoothing_support_factor(scene.kernel) * h;
-  const Real cutoff = pair ? std::max(support, scene.pair_force.range) : support;
+  const Real cutoff = pair ? std::max(support, pf->range) : support;
   // The cell list wraps periodic positions in place: work on a copy.
   ParticleState<Kokkos::HostSpace> copy;
   deep_copy_state(copy, s);
@@ -66,7 +69,7 @@ Real core_virial_pressure(const ParticleState<Kokkos::HostSpace>& s, const Scene
     for (std::size_t i = 0; i < copy.size(); ++i) {
       if (!core[i]) continue;
       PairVirial<decltype(kernel), Shape> acc{
-          kernel, shape, pair, scene.pair_force.strength, num_materials, copy, static_cast<int>(i)};
+          kernel, shape, pair, strength, num_materials, copy, static_cast<int>(i)};
       for_each_neighbour(view, copy.x, copy.y, copy.x(i), copy.y(i), cutoff * cutoff, acc);
       virial += 0.25 * acc.sum;
       area += copy.mass(i) / copy.rho(i);
@@ -77,13 +80,10 @@ Real core_virial_pressure(const ParticleState<Kokkos::HostSpace>& s, const Scene
 
 Real virial_pressure(const ParticleState<Kokkos::HostSpace>& s, const Scene& scene,
                      const std::vector<char>& core) {
-  const PairForce& pf = scene.pair_force;
-  if (pf.shape == PairForceShape::spline)
-    return core_virial_pressure(
-        s, scene, core,
-        SplinePairForce(pf.range, pf.spline_ratio, pf.spline_repulsion, pf.spline_attraction));
-  return core_virial_pressure(
-      s, scene, core, CosinePairForce(pf.shape == PairForceShape::cosine ? pf.range : Real(1)));
+  const PairForce* pf = pair_force_of(scene);
+  if (!pf) return core_virial_pressure(s, scene, core, pf, CosinePairForce(1));
+  return with_pair_force_shape(
+      *pf, [&](const auto& shape) { return core_virial_pressure(s, scene, core, pf, shape); });
 }
 
 }  // namespace

@@ -14,7 +14,10 @@ template <class ExecSpace>
 SigmaCalibration calibrate_surface_tension(const Scene& scene,
                                            const CalibrationSettings& settings) {
   impl::ProfilingRegion region("capsph::analysis::calibrate_surface_tension");
-  check_pair_force(scene.pair_force);
+  const PairForce* pair_force = pair_force_of(scene);
+  if (!pair_force)
+    throw std::invalid_argument("surface-tension calibration: the scene has no pair force");
+  check_pair_force(*pair_force);
   int disc = -1;
   for (std::size_t b = 0; b < scene.blocks.size() && disc < 0; ++b)
     if (scene.blocks[b].shape == BlockShape::disc && scene.blocks[b].kind == ParticleKind::fluid)
@@ -39,7 +42,7 @@ SigmaCalibration calibrate_surface_tension(const Scene& scene,
     Block& b = s.blocks[static_cast<std::size_t>(disc)];
     b.radius = radius;
     // The drop and the reach of its pair forces must stay inside the domain.
-    const Real reach = radius + s.pair_force.range;
+    const Real reach = radius + pair_force->range;
     if (b.center[0] - reach < s.domain.xmin || b.center[0] + reach > s.domain.xmax ||
         b.center[1] - reach < s.domain.ymin || b.center[1] + reach > s.domain.ymax)
       throw std::invalid_argument("surface-tension calibration: a drop of radius " +
@@ -73,10 +76,10 @@ SigmaCalibration calibrate_surface_tension(const Scene& scene,
   }
   cal.virial_fit = fit_laplace(r_area, p_virial);
   cal.eos_fit = fit_laplace(r_area, p_eos);
-  const Real s_ll = scene.pair_force.strength.at(static_cast<std::size_t>(drop.material) *
-                                                     scene.materials.size() +
-                                                 static_cast<std::size_t>(drop.material));
-  cal.estimated_sigma = continuum_surface_tension(scene.pair_force, scene.spacing, s_ll);
+  const Real s_ll =
+      pair_force->strength.at(static_cast<std::size_t>(drop.material) * scene.materials.size() +
+                              static_cast<std::size_t>(drop.material));
+  cal.estimated_sigma = continuum_surface_tension(*pair_force, scene.spacing, s_ll);
   cal.measured_sigma = settings.use_virial_pressure ? cal.virial_fit.slope : cal.eos_fit.slope;
   cal.ratio = cal.estimated_sigma != 0 ? cal.measured_sigma / cal.estimated_sigma : 0;
   return cal;

@@ -10,6 +10,7 @@
 #include "core/execution_spaces.hpp"
 #include "core/kokkos_compat.hpp"
 #include "output/profiling_region.hpp"
+#include "scene/pair_force.hpp"
 #include "scene/particle_builder.hpp"
 #include "solver/simulation.hpp"
 
@@ -51,7 +52,7 @@ Pair find_pair(const Scene& scene) {
     bad_scene("the drop (block '" + scene.blocks[static_cast<std::size_t>(p.block)].name +
               "') must be a rectangle on the wall");
   if (solid < 0) bad_scene("the scene has no solid block or wall");
-  if (scene.pair_force.shape == PairForceShape::none) bad_scene("the scene has no pair force");
+  if (!pair_force_of(scene)) bad_scene("the scene has no pair force");
   p.liquid = static_cast<std::size_t>(scene.blocks[static_cast<std::size_t>(p.block)].material);
   p.solid = static_cast<std::size_t>(solid);
   if (p.liquid == p.solid) bad_scene("the drop and the wall share one material");
@@ -59,7 +60,7 @@ Pair find_pair(const Scene& scene) {
 }
 
 Real strength_of(const Scene& scene, std::size_t a, std::size_t b) {
-  return scene.pair_force.strength.at(a * scene.materials.size() + b);
+  return pair_force_of(scene)->strength.at(a * scene.materials.size() + b);
 }
 
 Real mean_of(const std::vector<Real>& v) {
@@ -126,8 +127,11 @@ SessileRun run_sessile(const Scene& base, const Pair& pair, Real ratio, ThetaBra
   Scene s = base;
   const std::size_t n = s.materials.size();
   const Real s_ll = strength_of(base, pair.liquid, pair.liquid);
-  s.pair_force.strength[pair.liquid * n + pair.solid] = ratio * s_ll;
-  s.pair_force.strength[pair.solid * n + pair.liquid] = ratio * s_ll;
+  PairForce pf = *pair_force_of(base);
+  pf.strength[pair.liquid * n + pair.solid] = ratio * s_ll;
+  pf.strength[pair.solid * n + pair.liquid] = ratio * s_ll;
+  const Real range = pf.range;
+  set_pair_force(s, std::move(pf));
   s.end_time = settings.max_time;
   if (start == ThetaBranch::receding) {
     // A flat film of the same area: twice as wide, half as high (initial angle
@@ -136,8 +140,7 @@ SessileRun run_sessile(const Scene& base, const Pair& pair, Real ratio, ThetaBra
     const Real cx = 0.5 * (b.min[0] + b.max[0]), w = b.max[0] - b.min[0], hgt = b.max[1] - b.min[1];
     b.min = {cx - w, b.min[1]};
     b.max = {cx + w, b.min[1] + 0.5 * hgt};
-    if (b.min[0] - s.pair_force.range < s.domain.xmin ||
-        b.max[0] + s.pair_force.range > s.domain.xmax)
+    if (b.min[0] - range < s.domain.xmin || b.max[0] + range > s.domain.xmax)
       bad_scene("the receding film (block '" + b.name + "' twice as wide) does not fit the domain");
   }
   const auto clock0 = std::chrono::steady_clock::now();

@@ -1,16 +1,20 @@
 #include "calibration/scene_calibration.hpp"
 
 #include "calibration/calibration_theta.hpp"
+#include "scene/pair_force.hpp"
 #include "scene/scene_reader.hpp"
 #include "scene/scene_toml.hpp"
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace capsph {
 
 void apply_scene_calibrations(Scene& scene) {
-  PairForce& pf = scene.pair_force;
+  const PairForce* in_scene = pair_force_of(scene);
+  if (!in_scene || in_scene->uncalibrated.empty()) return;
+  PairForce pf = *in_scene;
   const std::size_t n = scene.materials.size();
   for (const ContactAngleStrength& angle : pf.uncalibrated) {
     const std::size_t a = static_cast<std::size_t>(angle.liquid);
@@ -38,6 +42,7 @@ void apply_scene_calibrations(Scene& scene) {
     pf.strength[a * n + b] = pf.strength[b * n + a] = s_ls;
   }
   pf.uncalibrated.clear();
+  set_pair_force(scene, std::move(pf));
 }
 
 Scene read_calibrated_scene(const std::string& path, const std::vector<std::string>& overrides) {

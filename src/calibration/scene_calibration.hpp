@@ -2,7 +2,7 @@
 // The calibration step between reading a scene and running it. The scene reader is pure: a
 // strength asked for as a contact angle ([[pair_force.strength]] with contact_angle and
 // calibration, docs/scene_reference.md) is checked and left pending there
-// (PairForce::uncalibrated, scene/scene.hpp); this step reads each calibration file
+// (PairForce::uncalibrated, scene/pair_force.hpp); this step reads each calibration file
 // (calibration_theta.hpp) and sets the strength from it. Whoever runs or records a scene
 // (the program's commands, the trade-off table's staleness check) calibrates it first.
 #include "scene/scene.hpp"

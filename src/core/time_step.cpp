@@ -5,7 +5,7 @@
 namespace capsph {
 
 Real TimeStepLimits::smallest() const {
-  return std::fmin(std::fmin(std::fmin(acoustic, viscous), std::fmin(force, capillary)), term);
+  return std::fmin(std::fmin(std::fmin(acoustic, viscous), force), term);
 }
 
 std::string TimeStepLimits::binding() const {
@@ -13,7 +13,6 @@ std::string TimeStepLimits::binding() const {
   if (s == acoustic) return "acoustic (0.25 h/c)";
   if (s == viscous) return "viscous (0.125 h^2/nu)";
   if (s == force) return "force (0.25 sqrt(h/|f|max))";
-  if (s == capillary) return "capillary (0.25 sqrt(rho h^3/(2 pi sigma)))";
   return term_name;
 }
 
@@ -23,8 +22,6 @@ TimeStepLimits time_step_limits(const TimeStepInputs& in) {
   if (in.max_sound_speed > 0) lim.acoustic = 0.25 * h / in.max_sound_speed;
   if (in.max_kinematic_viscosity > 0) lim.viscous = 0.125 * h * h / in.max_kinematic_viscosity;
   if (in.max_acceleration > 0) lim.force = 0.25 * std::sqrt(h / in.max_acceleration);
-  if (in.surface_tension > 0 && in.min_density > 0)
-    lim.capillary = 0.25 * std::sqrt(in.min_density * h * h * h / (2 * M_PI * in.surface_tension));
   if (in.term_limit > 0) {
     lim.term = in.term_limit;
     lim.term_name = in.term_limit_name;

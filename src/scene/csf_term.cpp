@@ -6,6 +6,7 @@
 // per-particle cache (CsfField) is its own, sized at the first evaluation and refilled at every
 // one.
 #include "forces/csf_pairs.hpp"
+#include "scene/pair_force.hpp"
 #include "smoothing/smoothing_kernel.hpp"
 #include "scene/scene_toml.hpp"
 #include "scene/physics_term.hpp"
@@ -116,11 +117,11 @@ std::shared_ptr<const PhysicsTerm> read_csf_term(const detail::Table& top, const
                 smoothing_kernel_name(scene.kernel) +
                 "\"): its curvature is carried to the edge along the Gaussian's surface profile "
                 "(docs/csf.md)");
-  if (scene.pair_force.shape != PairForceShape::none)
+  if (const PairForce* pf = pair_force_of(scene))
     t.fail_here("[" + table +
                 "] is an alternative to the pair force, and the scene has both "
                 "([pair_force] at line " +
-                std::to_string(scene.pair_force.where.line) +
+                std::to_string(pf->where.line) +
                 "): the surface tension would be counted twice; remove one");
   // The colour field does not see solids, so the contact angle at a wall would be whatever the
   // truncated colour gives (docs/csf.md): refused rather than run uncontrolled.

@@ -1,6 +1,6 @@
 #include "scene/pair_force_continuum.hpp"
 
-#include "forces/pair_force_shapes.hpp"
+#include "scene/pair_force_shape.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -13,24 +13,22 @@ constexpr Real pi = 3.14159265358979323846;
 
 // int_0^range r^k F(r)/s dr by the midpoint rule (the shapes have kinks, no singularities).
 Real shape_moment(const PairForce& pf, int k) {
-  const CosinePairForce cosine(pf.range);
-  const SplinePairForce spline(pf.range, pf.spline_ratio, pf.spline_repulsion,
-                               pf.spline_attraction);
-  const int n = 20000;
-  const Real dr = pf.range / n;
-  Real sum = 0;
-  for (int i = 0; i < n; ++i) {
-    const Real r = (i + 0.5) * dr;
-    const Real f = pf.shape == PairForceShape::spline ? spline.value(r) : cosine.value(r);
-    sum += std::pow(r, k) * f * dr;
-  }
-  return sum;
+  return with_pair_force_shape(pf, [&](const auto& shape) {
+    const int n = 20000;
+    const Real dr = pf.range / n;
+    Real sum = 0;
+    for (int i = 0; i < n; ++i) {
+      const Real r = (i + 0.5) * dr;
+      sum += std::pow(r, k) * shape.value(r) * dr;
+    }
+    return sum;
+  });
 }
 
 }  // namespace
 
 void check_pair_force(const PairForce& pf) {
-  if (pf.shape == PairForceShape::none || !(pf.range > 0))
+  if (!(pf.range > 0))
     throw std::invalid_argument("surface-tension calibration: the scene has no pair force");
 }
 

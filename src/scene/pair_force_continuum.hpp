@@ -6,11 +6,11 @@
 // (calibration/calibration_sigma.hpp) has measured how far the particles depart from them.
 // Pure functions of the scene's [pair_force]: the scene reader uses them for
 // `surface_tension` entries.
-#include "scene/scene.hpp"
+#include "scene/pair_force.hpp"
 
 namespace capsph {
 
-// Throws std::invalid_argument when the scene has no pair force (shape none or no range).
+// Throws std::invalid_argument when the pair force has no range.
 void check_pair_force(const PairForce& pair_force);
 
 // Continuum estimates for a pair force of strength `strength` (N/m) at n = 1/spacing^2:

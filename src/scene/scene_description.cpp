@@ -1,6 +1,7 @@
 #include "scene/scene_description.hpp"
 
 #include "core/toml_text.hpp"
+#include "scene/pair_force.hpp"
 #include "scene/scene_boundary.hpp"
 #include "scene/scene_toml.hpp"
 #include "scene/physics_term.hpp"
@@ -68,8 +69,8 @@ void describe_shape(std::ostream& o, const Block& b) {
 
 std::string describe_scene(const Scene& s) {
   // A strength still asked for as an angle has no value to record (scene/scene.hpp).
-  if (!s.pair_force.uncalibrated.empty())
-    throw std::logic_error("describe_scene: " + s.pair_force.uncalibrated.front().angle_where.key +
+  if (const PairForce* pf = pair_force_of(s); pf && !pf->uncalibrated.empty())
+    throw std::logic_error("describe_scene: " + pf->uncalibrated.front().angle_where.key +
                            " is not calibrated yet (apply_scene_calibrations, "
                            "calibration/scene_calibration.hpp)");
   std::ostringstream o;
@@ -174,24 +175,6 @@ std::string describe_scene(const Scene& s) {
     if (w.group >= 0) o << "group = " << quoted(group_name(w.group)) << "\n";
   }
 
-  const PairForce& pf = s.pair_force;
-  if (pf.shape != PairForceShape::none) {
-    o << "\n[pair_force]\n"
-      << "shape = " << quoted(pf.shape == PairForceShape::cosine ? "cosine" : "spline") << "\n"
-      << "range = " << number(pf.range) << "  # m\n"
-      << "spline = { repulsion = " << number(pf.spline_repulsion)
-      << ", attraction = " << number(pf.spline_attraction)
-      << ", ratio = " << number(pf.spline_ratio) << " }\n"
-      << "calibration_ratio = " << number(pf.calibration_ratio) << "\n";
-    const std::size_t n = s.materials.size();
-    for (std::size_t a = 0; a < n; ++a)
-      for (std::size_t b = a; b < n; ++b)
-        if (a * n + b < pf.strength.size() && pf.strength[a * n + b] != 0)
-          o << "[[pair_force.strength]]\n"
-            << "a = " << quoted(material_name(static_cast<int>(a))) << "\n"
-            << "b = " << quoted(material_name(static_cast<int>(b))) << "\n"
-            << "s = " << number(pf.strength[a * n + b]) << "  # N/m\n";
-  }
   for (const auto& term : s.terms) o << "\n[" << term->table() << "]\n" << term->describe();
 
   for (const LiquidRegionProbe& p : s.liquid_region_probes) {

@@ -4,7 +4,6 @@
 #include "scene/scene_precision.hpp"
 
 #include "scene/scene_boundary.hpp"
-#include "scene/scene_capillary.hpp"
 
 #include "scene/particle_builder.hpp"
 #include "scene/scene_objects.hpp"
@@ -218,10 +217,10 @@ Scene parse_scene(const std::string& text, const std::string& file,
   scene.overrides = overrides;
 
   // The built-in tables, then the self-owned terms' (scene/term_registry.hpp).
-  std::vector<std::string> tables{"scene",         "domain",        "discretisation",  "time",
-                                  "physics",       "output",        "material",        "block",
-                                  "wall",          "motion",        "boundary",        "pair_force",
-                                  "contact_angle", "liquid_region", "velocity_profile"};
+  std::vector<std::string> tables{
+      "scene",         "domain",          "discretisation", "time",   "physics",  "output",
+      "material",      "block",           "wall",           "motion", "boundary", "contact_angle",
+      "liquid_region", "velocity_profile"};
   for (std::string& name : term_table_names()) tables.push_back(std::move(name));
   const Table top(ctx, &root, "", "the top level", tables);
   const Table info = top.table("scene", "[scene]", {"name"});
@@ -235,7 +234,6 @@ Scene parse_scene(const std::string& text, const std::string& file,
   read_physics(top, scene);
   read_output(top, scene);
   detail::read_objects(top, scene);
-  detail::read_capillary(top, scene);
   read_terms(top, scene);
   detail::read_boundary(top, scene);
   detail::read_contact_angle_probes(top, scene);

@@ -5,7 +5,7 @@
 namespace capsph {
 
 // Each entry X(name): the scene table [name], read by read_<name>_term.
-#define CAPSPH_SELF_OWNED_TERMS(X) X(repulsive_wall) X(interfacial_viscosity) X(csf)
+#define CAPSPH_SELF_OWNED_TERMS(X) X(pair_force) X(repulsive_wall) X(interfacial_viscosity) X(csf)
 
 #define CAPSPH_DECLARE_TERM_READER(name)                                                          \
   std::shared_ptr<const PhysicsTerm> read_##name##_term(const detail::Table&, const std::string&, \

@@ -12,9 +12,10 @@
 namespace capsph {
 
 // Reads the term's table `table` of the scene's top level; null when the table is absent.
-// Runs after the materials, the objects and the pair force are read, so a term can check the
-// scene against itself, and before [boundary], whose wall model asks whether [repulsive_wall] is
-// on. Throws SceneError (Table::fail) on bad input.
+// Runs after the materials and the objects are read, so a term can check the scene against
+// itself, and before [boundary], whose wall model asks whether [repulsive_wall] is on. The terms
+// are read in registry order into scene.terms, so a term sees the ones before it (the pair force
+// is first). Throws SceneError (Table::fail) on bad input.
 using TermReader = std::shared_ptr<const PhysicsTerm> (*)(const detail::Table& top,
                                                           const std::string& table,
                                                           const Scene& scene);

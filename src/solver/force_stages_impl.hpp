@@ -2,7 +2,6 @@
 // make_force_stages_in (force_stages.hpp), included by the two files that instantiate it.
 #include "core/execution_spaces.hpp"
 #include "solver/force_stages.hpp"
-#include "solver/stages/capillary_stages.hpp"
 #include "solver/stages/density_stage.hpp"
 #include "solver/stages/eos_stage.hpp"
 #include "solver/stages/momentum_stage.hpp"
@@ -57,20 +56,6 @@ ForceStages<ExecSpace> make_force_stages_in(const ForceParameters& prm) {
           kernel, prm.gravity_x, prm.gravity_y, prm.clamp_negative_pressure));
     stages.push_back(detail::make_momentum_stage<ExecSpace, S>(prm, kernel));
   });
-  switch (prm.pair_shape) {
-    case PairForceShape::cosine:
-      stages.push_back(std::make_unique<CohesionStage<ExecSpace, CosinePairForce, S>>(
-          CosinePairForce(prm.pair_range), prm.num_materials));
-      break;
-    case PairForceShape::spline:
-      stages.push_back(std::make_unique<CohesionStage<ExecSpace, SplinePairForce, S>>(
-          SplinePairForce(prm.pair_range, prm.spline_ratio, prm.spline_repulsion,
-                          prm.spline_attraction),
-          prm.num_materials));
-      break;
-    case PairForceShape::none:
-      break;
-  }
   return stages;
 }
 

@@ -6,7 +6,6 @@
 
 #include "core/execution_spaces.hpp"
 #include "integration/leapfrog.hpp"
-#include "scene/pair_force_continuum.hpp"
 #include "solver/force_stages.hpp"
 #include "scene/physics_term.hpp"
 
@@ -64,12 +63,6 @@ ForceParameters force_parameters(const Scene& scene) {
   p.clamp_negative_pressure = scene.clamp_negative_pressure;
   p.gravity_x = scene.gravity[0];
   p.gravity_y = scene.gravity[1];
-  p.pair_shape = scene.pair_force.shape;
-  p.pair_range = scene.pair_force.range;
-  p.spline_repulsion = scene.pair_force.spline_repulsion;
-  p.spline_attraction = scene.pair_force.spline_attraction;
-  p.spline_ratio = scene.pair_force.spline_ratio;
-  p.num_materials = static_cast<int>(scene.materials.size());
   // The wall model (scene.walls, docs/walls.md); the reader has made density_from_fluid_only
   // agree with it, so what the run record says is what runs.
   p.solids_in_sums = scene.boundary.model != WallModel::repulsive;
@@ -84,7 +77,6 @@ ForceParameters force_parameters(const Scene& scene) {
 
 Real ForceParameters::max_cutoff() const {
   Real c = smoothing_support_factor(kernel) * h;
-  if (pair_shape != PairForceShape::none) c = std::fmax(c, pair_range);
   if (terms_cutoff > 0) c = std::fmax(c, terms_cutoff);
   return c;
 }
@@ -140,10 +132,8 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   const Real lattice_sum = with_smoothing_kernel(params_.kernel, params_.h, [&](auto kernel) {
     return lattice_kernel_sum(kernel, scene.spacing);
   });
-  Real min_density = 1e300;
   for (std::size_t k = 0; k < scene.materials.size(); ++k) {
     const Material& m = scene.materials[k];
-    min_density = std::fmin(min_density, m.density);
     mats(k) = make_material_params(m.density, m.sound_speed, m.eos_exponent, m.background_pressure,
                                    m.viscosity, lattice_sum);
     limit_inputs_.max_sound_speed = std::fmax(limit_inputs_.max_sound_speed, m.sound_speed);
@@ -165,16 +155,6 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   motions_ = Kokkos::View<PrescribedMotion*, memory_space>("capsph::motions", motions.extent(0));
   Kokkos::deep_copy(motions_, motions);
 
-  auto strength =
-      Kokkos::View<Real*, Kokkos::HostSpace>("strength", mats.extent(0) * mats.extent(0));
-  for (std::size_t k = 0; k < scene.pair_force.strength.size() && k < strength.extent(0); ++k)
-    strength(k) = scene.pair_force.strength[k];
-  pair_strength_ = Kokkos::View<Real*, memory_space>("capsph::pair_strength", strength.extent(0));
-  Kokkos::deep_copy(pair_strength_, strength);
-  if (scene.pair_force.shape != PairForceShape::none)
-    limit_inputs_.surface_tension =
-        strongest_continuum_surface_tension(scene.pair_force, scene.spacing);
-  limit_inputs_.min_density = min_density;
   for (const auto& term : scene.terms) {
     const TermTimeStepLimit limit = term->time_step_limit(scene);
     if (limit.seconds > 0 &&
@@ -258,7 +238,6 @@ void Simulation<ExecSpace>::evaluate_forces() {
                                     n_fluid_,
                                     materials_,
                                     partners_,
-                                    pair_strength_,
                                     motions_,
                                     time_,
                                     contacts_.fluid(),

@@ -38,10 +38,6 @@ struct ForceParameters {
   Real solid_viscous_coupling = 1;  // 1: no-slip walls in the laminar term, 0: free slip
   Real gravity_x = 0, gravity_y = 0;
 
-  // Capillary terms (solver/stages/capillary_stages.hpp)
-  PairForceShape pair_shape = PairForceShape::none;
-  Real pair_range = 0, spline_repulsion = 1.303, spline_attraction = 1, spline_ratio = 0.85;
-  int num_materials = 0;
   Real terms_cutoff = 0;  // the largest of the self-owned terms' (scene/physics_term.hpp)
 
   // Largest interaction distance of any enabled term (the neighbour grid's cell size).
@@ -135,7 +131,6 @@ class Simulation {
   CellList<ExecSpace> cells_;
   Kokkos::View<MaterialParams*, memory_space> materials_;
   Kokkos::View<PrescribedMotion*, memory_space> motions_;
-  Kokkos::View<Real*, memory_space> pair_strength_;
   PartnerData<memory_space> partners_;
   std::vector<std::unique_ptr<ForceStage<ExecSpace>>> stages_;  // solver/force_stages.hpp
   ContactLists<ExecSpace> contacts_;                            // rebuilt with the cell list

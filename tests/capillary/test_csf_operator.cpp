@@ -87,8 +87,8 @@ Evaluated evaluate_csf(const Scene& scene) {
   const StageContext<ExecSpace> ctx{
       state, fluid,     cells.view(Segment::solid),
       n,     materials, make_partner_data<ExecSpace>(materials, state),
-      {},    {},        0,
-      {},    {}};
+      {},    0,         {},
+      {}};
   Kokkos::deep_copy(state.ax, 0.0);
   Kokkos::deep_copy(state.ay, 0.0);
   for (const auto& stage : stages) stage->run(ctx);

@@ -3,6 +3,7 @@
 // known: lattice discs, squares and ellipses at rest with a prescribed pressure. Host only, no
 // time stepping; the physics tests of this folder rely on these.
 #include "analysis/drop_analysis.hpp"
+#include "scene/pair_force.hpp"
 #include "calibration/calibration_sigma.hpp"
 
 #include <gtest/gtest.h>
@@ -114,12 +115,14 @@ TEST(DropAnalysis, SquareAndEllipseShapes) {
 // Python lattice sum), so 3 %.
 TEST(DropAnalysis, PairForceVirialMatchesContinuumEstimate) {
   Scene scene = drop_scene();
-  scene.pair_force.shape = PairForceShape::cosine;
-  scene.pair_force.range = 4 * L0;
-  scene.pair_force.strength = {6.0e-3};
+  PairForce pf;
+  pf.shape = PairForceShape::cosine;
+  pf.range = 4 * L0;
+  pf.strength = {6.0e-3};
+  set_pair_force(scene, pf);
   const auto s = lattice([&](double x, double y) { return std::hypot(x, y) <= 30 * L0; }, 0);
   const DropMeasurement m = measure_drop(s, scene);
-  const double estimate = continuum_virial_pressure(scene.pair_force, L0, 6.0e-3);
+  const double estimate = continuum_virial_pressure(pf, L0, 6.0e-3);
   EXPECT_LT(estimate, 0);
   EXPECT_NEAR(m.core_virial_pressure, estimate, 0.03 * std::fabs(estimate));
 }

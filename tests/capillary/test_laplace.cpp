@@ -11,6 +11,7 @@
 // coarser L0 at the same R/L0 costs as many steps (the time step scales with L0), so this is the
 // cheapest series that measures sigma. 2500 particles, 1750 steps per drop: ~15 s on one core.
 #include "calibration/calibration_sigma.hpp"
+#include "scene/pair_force.hpp"
 #include "scene/scene_reader.hpp"
 #include "support/backends.hpp"
 #include "support/case_files.hpp"
@@ -71,7 +72,7 @@ TYPED_TEST(LaplaceTest, PressureJumpIsSigmaOverR) {
   // so within 20 %.
   EXPECT_LT(std::fabs(f.intercept), 0.05 * smallest);
   const double p_vir =
-      continuum_virial_pressure(scene.pair_force, L0, scene.pair_force.strength.at(0));
+      continuum_virial_pressure(*pair_force_of(scene), L0, pair_force_of(scene)->strength.at(0));
   EXPECT_NEAR(cal.eos_fit.intercept, std::fabs(p_vir), 0.2 * std::fabs(p_vir));
   // The ratio the case's strength was set with (docs/capillary.md), to the same 5 %
   // (measured 1.031).

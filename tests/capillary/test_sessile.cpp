@@ -16,6 +16,7 @@
 // (tests/capillary/bad_calibration/: each names the key its error must name in its first line,
 // "# expect: KEY"; "# request: DEGREES" asks a valid file for an angle).
 #include "calibration/calibration_theta.hpp"
+#include "scene/pair_force.hpp"
 #include "calibration/scene_calibration.hpp"
 #include "scene/scene_description.hpp"
 #include "scene/scene_reader.hpp"
@@ -149,10 +150,11 @@ TEST(ThetaCalibrationFile, SceneAsksForAnAngle) {
     return scene;
   };
   const Scene scene = scene_for("65.0");
-  const double s_ll = scene.pair_force.strength[0];
+  const std::vector<Real>& strength = pair_force_of(scene)->strength;
+  const double s_ll = strength[0];
   EXPECT_EQ(s_ll, 3.72e-2);
-  EXPECT_EQ(scene.pair_force.strength[1], strength_for_contact_angle(c, 65.0, s_ll));
-  EXPECT_EQ(scene.pair_force.strength[2], scene.pair_force.strength[1]);
+  EXPECT_EQ(strength[1], strength_for_contact_angle(c, 65.0, s_ll));
+  EXPECT_EQ(strength[2], strength[1]);
   try {
     scene_for("150.0");  // the table spans 45-120.4 degrees
     FAIL() << "an angle outside the calibration was accepted";
@@ -175,8 +177,8 @@ TEST(ThetaCalibrationFile, ReadingASceneReadsNoCalibration) {
                "{ a = \"liquid\", b = \"solid\", contact_angle = 65.0, "
                "calibration = \"no_such_calibration.toml\" }");
   Scene scene = parse_scene(text, "sessile.toml");
-  ASSERT_EQ(scene.pair_force.uncalibrated.size(), 1u);
-  EXPECT_TRUE(std::isnan(scene.pair_force.strength[1]));
+  ASSERT_EQ(pair_force_of(scene)->uncalibrated.size(), 1u);
+  EXPECT_TRUE(std::isnan(pair_force_of(scene)->strength[1]));
   EXPECT_THROW(describe_scene(scene), std::logic_error);
   try {
     apply_scene_calibrations(scene);

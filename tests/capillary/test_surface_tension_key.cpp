@@ -3,6 +3,7 @@
 // times the ratio is the requested sigma, and for the cases' spline at the Laplace calibration
 // ratio 1.027 the strength the drop cases use (3.72e-2 N/m, docs/capillary.md; 3 digits given).
 #include "calibration/calibration_sigma.hpp"
+#include "scene/pair_force.hpp"
 #include "scene/scene_reader.hpp"
 #include "support/case_files.hpp"
 
@@ -23,9 +24,11 @@ TEST(SurfaceTensionKey, StrengthFromCalibratedSigma) {
   text.replace(at, end - at, ", surface_tension = 0.073 ");
   const Scene scene =
       parse_scene(text, "laplace_sigma.toml", {"pair_force.calibration_ratio=1.027"});
-  const Real s = scene.pair_force.strength[0];
-  EXPECT_NEAR(continuum_surface_tension(scene.pair_force, scene.spacing, s) * 1.027, 0.073, 1e-12);
-  EXPECT_NEAR(s, explicit_s.pair_force.strength[0], 0.005 * explicit_s.pair_force.strength[0]);
+  const Real s = pair_force_of(scene)->strength[0];
+  const Real explicit_strength = pair_force_of(explicit_s)->strength[0];
+  EXPECT_NEAR(continuum_surface_tension(*pair_force_of(scene), scene.spacing, s) * 1.027, 0.073,
+              1e-12);
+  EXPECT_NEAR(s, explicit_strength, 0.005 * explicit_strength);
 }
 
 TEST(SurfaceTensionKey, OnlyForALiquidWithItself) {
