@@ -12,8 +12,8 @@ template <class F>
 decltype(auto) with_pair_force_shape(const PairForce& pf, F&& f) {
   switch (pf.shape) {
     case PairForceShape::spline:
-      return f(SplinePairForce(pf.range, pf.spline_ratio, pf.spline_repulsion,
-                               pf.spline_attraction));
+      return f(
+          SplinePairForce(pf.range, pf.spline_ratio, pf.spline_repulsion, pf.spline_attraction));
     case PairForceShape::cosine:
       break;
   }

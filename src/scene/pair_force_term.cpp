@@ -39,7 +39,7 @@ class PairForceStage final : public ForceStage<ExecSpace> {
 
   void run(const StageContext<ExecSpace>& ctx) const override {
     auto& s = ctx.state;
-    const CohesionPairs<Shape, Space, S> pairs{shape_, strength_, n_,  ctx.partners,
+    const CohesionPairs<Shape, Space, S> pairs{shape_, strength_, n_,   ctx.partners,
                                                s.x,    s.y,       s.ax, s.ay};
     fluid_pairs<ExecSpace>("capsph::pair_force", pairs, ctx);
     fluid_solid_pairs<ExecSpace>("capsph::pair_force_walls", pairs, ctx);
@@ -68,13 +68,13 @@ class PairForceTerm final : public TermOnEveryBackend<PairForceTerm> {
   const PairForce& parameters() const { return pf_; }
 
   std::string describe() const override {
-    std::string o = "shape = " +
-                    toml_string(pf_.shape == PairForceShape::spline ? "spline" : "cosine") + "\n" +
-                    "range = " + toml_shortest_float(pf_.range) + "  # m\n" +
-                    "spline = { repulsion = " + toml_shortest_float(pf_.spline_repulsion) +
-                    ", attraction = " + toml_shortest_float(pf_.spline_attraction) +
-                    ", ratio = " + toml_shortest_float(pf_.spline_ratio) + " }\n" +
-                    "calibration_ratio = " + toml_shortest_float(pf_.calibration_ratio) + "\n";
+    std::string o =
+        "shape = " + toml_string(pf_.shape == PairForceShape::spline ? "spline" : "cosine") + "\n" +
+        "range = " + toml_shortest_float(pf_.range) + "  # m\n" +
+        "spline = { repulsion = " + toml_shortest_float(pf_.spline_repulsion) +
+        ", attraction = " + toml_shortest_float(pf_.spline_attraction) +
+        ", ratio = " + toml_shortest_float(pf_.spline_ratio) + " }\n" +
+        "calibration_ratio = " + toml_shortest_float(pf_.calibration_ratio) + "\n";
     const std::size_t n = materials_.size();
     for (std::size_t a = 0; a < n; ++a)
       for (std::size_t b = a; b < n; ++b)
@@ -228,7 +228,6 @@ void read_pair_force(const Table& t, const Scene& scene, PairForce& pf) {
     t.fail("range",
            "the pair-force range " + format_real(pf.range) + " m is larger than the domain");
 }
-
 
 }  // namespace
 

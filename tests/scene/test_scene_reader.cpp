@@ -6,6 +6,7 @@
 #include "scene/particle_builder.hpp"
 #include "scene/physics_term.hpp"
 #include "scene/scene_description.hpp"
+#include "scene/pair_force.hpp"
 #include "scene/scene_reader.hpp"
 
 #include <gtest/gtest.h>
@@ -513,6 +514,40 @@ TEST(SceneReader, ASwitchedOffTermRunsNothing) {
   EXPECT_TRUE(off.has_table("interfacial_viscosity"));
   EXPECT_EQ(describe_scene(off).find("[interfacial_viscosity]"), std::string::npos);
   EXPECT_FALSE(parse_scene(minimal_scene, "none.toml").has_table("interfacial_viscosity"));
+}
+
+// The pair force is a term like the others: first in the registry (its stage runs right after
+// the built-in ones), its cut-off its range, switched off by shape = "none"; set_pair_force (the
+// calibration step's) replaces it in that place, and its description reads back into the same
+// strengths.
+TEST(SceneReader, PairForceIsATerm) {
+  const std::string tables =
+      "[interfacial_viscosity]\neta = 0.002\ncutoff = 0.2\n"
+      "[pair_force]\nshape = \"spline\"\nrange = 0.3\n"
+      "[[pair_force.strength]]\na = \"water\"\nb = \"water\"\ns = 0.01\n";
+  Scene on = parse_scene(std::string(minimal_scene) + tables, "on.toml");
+  ASSERT_NE(pair_force_of(on), nullptr);
+  EXPECT_EQ(pair_force_of(on)->shape, PairForceShape::spline);
+  ASSERT_EQ(on.terms.size(), 2u);
+  EXPECT_EQ(on.terms.front()->table(), "pair_force");
+  EXPECT_EQ(on.terms.front()->cutoff(on), 0.3);
+
+  const Scene off =
+      parse_scene(std::string(minimal_scene) + tables, "off.toml", {"pair_force.shape=\"none\""});
+  EXPECT_EQ(pair_force_of(off), nullptr);
+  EXPECT_TRUE(off.has_table("pair_force"));
+  EXPECT_EQ(describe_scene(off).find("[pair_force]"), std::string::npos);
+
+  PairForce stronger = *pair_force_of(on);
+  stronger.strength[0] = 0.02;
+  set_pair_force(on, stronger);
+  ASSERT_EQ(on.terms.size(), 2u);
+  EXPECT_EQ(on.terms.front()->table(), "pair_force");
+  EXPECT_EQ(pair_force_of(on)->strength, std::vector<Real>{0.02});
+  const Scene back = parse_scene(describe_scene(on), "back.toml");
+  ASSERT_NE(pair_force_of(back), nullptr);
+  EXPECT_EQ(pair_force_of(back)->strength, pair_force_of(on)->strength);
+  EXPECT_EQ(pair_force_of(back)->range, 0.3);
 }
 
 // What runs is what the record says (run.toml's `parameters` is describe_scene): a model implied by
