@@ -82,7 +82,12 @@ RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
     return m;
   }
   const double w = config.window, tol = config.steady_tolerance;
-  if (!run.rest && run.lattice_period > 0) {
+  if (!run.rest && run.judged_by_halves) {
+    m.theta = halves_window_statistics(s.time, s.theta, run.motion_stop, run.lattice_period,
+                                       run.window_periods, tol);
+    m.theta_error =
+        block_standard_error(s.time, s.theta, m.theta.begin, m.theta.end, run.window_periods);
+  } else if (!run.rest && run.lattice_period > 0) {
     m.theta = periodic_window_statistics(s.time, s.theta, run.motion_stop, run.lattice_period,
                                          run.window_periods, tol);
     m.theta_error =
@@ -91,6 +96,9 @@ RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
     m.theta = window_statistics(s.time, s.theta, run.motion_stop - w, run.motion_stop, tol);
     m.theta_error = block_standard_error(s.time, s.theta, m.theta.begin, m.theta.end);
   }
+  // Under the halves test a window too short for two halves cannot show that it is steady.
+  if (!run.rest && config.steady_test == SteadyTest::halves && !run.judged_by_halves)
+    m.theta.steady = false;
   if (!run.rest) {
     // The line speed over the second half of the constant-speed part of the motion.
     const double steady_from = run.motion_start + config.ramp;

@@ -63,4 +63,24 @@ WindowStatistics periodic_window_statistics(const std::vector<double>& t,
   return w;
 }
 
+WindowStatistics halves_window_statistics(const std::vector<double>& t,
+                                          const std::vector<double>& value, double end,
+                                          double period, int periods, double tolerance) {
+  WindowStatistics w = periodic_window_statistics(t, value, end, period, periods, tolerance);
+  const double mid = end - (periods / 2) * period;
+  double sum[2] = {0, 0};
+  int count[2] = {0, 0};
+  for (std::size_t i = 0; i < t.size() && i < value.size(); ++i)
+    if (t[i] >= w.begin && t[i] <= end && std::isfinite(value[i])) {
+      const int half = t[i] < mid ? 0 : 1;
+      sum[half] += value[i];
+      ++count[half];
+    }
+  const bool both = count[0] > 0 && count[1] > 0;
+  w.trend_change = both ? sum[1] / count[1] - sum[0] / count[0] : std::nan("");
+  w.steady = periods >= 2 && periods % 2 == 0 && both && w.samples >= 3 &&
+             std::fabs(w.trend_change) < tolerance;
+  return w;
+}
+
 }  // namespace capsph

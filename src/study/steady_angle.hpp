@@ -18,6 +18,7 @@ struct WindowStatistics {
   double mean = 0, std_dev = 0;  // of the value (std: sample standard deviation, n - 1)
   double slope = 0;              // least-squares d value / dt
   double trend_change = 0;  // slope * (end - begin): the change the trend makes over the window
+                            // (the halves test: the second half's mean minus the first's)
   bool steady = false;      // >= 3 samples and |trend_change| < tolerance
 };
 
@@ -31,5 +32,13 @@ WindowStatistics window_statistics(const std::vector<double>& t, const std::vect
 WindowStatistics periodic_window_statistics(const std::vector<double>& t,
                                             const std::vector<double>& value, double end,
                                             double period, int periods, double tolerance);
+
+// The same window (an even number of periods), judged by its halves (SteadyTest::halves,
+// study/study_file.hpp): trend_change is the mean of the second half's rows minus the first's,
+// and the window is steady when each half has a row and they differ by less than `tolerance`.
+// The slope is still the trend's (the line through the period means).
+WindowStatistics halves_window_statistics(const std::vector<double>& t,
+                                          const std::vector<double>& value, double end,
+                                          double period, int periods, double tolerance);
 
 }  // namespace capsph

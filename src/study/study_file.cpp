@@ -89,12 +89,19 @@ void read_quasi_static(const Table& study, StudyConfig& c) {
 }
 
 void read_steady(const Table& study, StudyConfig& c) {
-  const Table s = study.table("steady", "[study.steady]", {"window", "tolerance"});
+  const Table s =
+      study.table("steady", "[study.steady]", {"window", "tolerance", "test", "half_travel"});
   if (s.has("window"))
     s.fail("window",
            "moved: [study] window = SECONDS, the length of every averaging window (the "
            "same for the static, dynamic and quasi-static angles)");
   c.steady_tolerance = s.real("tolerance", Range::positive(), "degrees", c.steady_tolerance);
+  c.steady_test = s.choice("test", {"trend", "halves"}, "trend") == "halves" ? SteadyTest::halves
+                                                                             : SteadyTest::trend;
+  c.steady_half_travel = static_cast<int>(
+      s.integer("half_travel", 1, 1000, "lattice spacings of travel", c.steady_half_travel));
+  if (s.has("half_travel") && c.steady_test != SteadyTest::halves)
+    s.fail("half_travel", "only with test = \"halves\"");
 }
 
 StudyConfig interpret(const toml::value& root, const detail::ReadContext& ctx) {

@@ -30,6 +30,16 @@ inline constexpr double max_quasi_static_speed = 3e-4;
 // scale of the solid lattice can show.
 inline constexpr double min_travel_spacings = 4;
 
+// How a moving run's theta_d window is judged steady (docs/study.md, "Measurement (per run)"):
+// - trend: the least-squares trend through the means of the window's lattice periods changes
+//   theta by less than the tolerance over the window;
+// - halves: the window is two halves of `steady_half_travel` lattice spacings of travel each,
+//   ending at the end of the motion, and the halves' means agree within the tolerance. A swing
+//   of the meniscus no longer than a half (the gripping wall's, about 4 L0, docs/tube.md) reads
+//   as steady, where the trend over the same window depends on the swing's phase; a drift does
+//   not. A run whose constant-speed part is shorter than the two halves is not steady.
+enum class SteadyTest { trend, halves };
+
 struct StudyConfig {
   std::string file;                 // the study file, as given
   std::string name;                 // names nothing on disk; printed and recorded
@@ -51,7 +61,9 @@ struct StudyConfig {
   std::string slip_probe;         // a [[velocity_profile]] probe: the slip length per run
   std::vector<std::string> set;   // --set overrides of the scene for every run and the relaxation
   double window = 0;              // s: every angle is the mean over a window this long
-  double steady_tolerance = 2.0;  // degrees: allowed change of the linear trend over the window
+  double steady_tolerance = 2.0;  // degrees: allowed change over the window (steady_test)
+  SteadyTest steady_test = SteadyTest::trend;
+  int steady_half_travel = 4;  // lattice spacings of travel in each half (SteadyTest::halves)
 };
 
 // Reads and checks a study file. Throws SceneError naming the file, the line and the key.

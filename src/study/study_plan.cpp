@@ -72,9 +72,14 @@ void set_lattice_window(const StudyConfig& c, double spacing, StudyRun& r) {
   if (r.rest || !(r.speed > 0) || !(spacing > 0)) return;
   const double period = spacing / r.speed;
   const double constant_part = moving_time(c, r.speed, r.quasi_static) - c.ramp;
+  const int fit = static_cast<int>(std::floor(constant_part / period + 1e-9));
   int periods = std::max(2, static_cast<int>(std::ceil(c.window / period - 1e-9)));
-  if (periods * period > constant_part)
-    periods = static_cast<int>(std::floor(constant_part / period + 1e-9));
+  // A period is one lattice spacing of travel, so the halves are half_travel periods each.
+  if (c.steady_test == SteadyTest::halves && 2 * c.steady_half_travel <= fit) {
+    periods = 2 * c.steady_half_travel;
+    r.judged_by_halves = true;
+  }
+  if (periods > fit) periods = fit;
   if (periods < 2) return;
   r.lattice_period = period;
   r.window_periods = periods;

@@ -36,6 +36,9 @@ struct StudyRun {
   // window as it is.
   double lattice_period = 0;  // s
   int window_periods = 0;
+  // The halves test (SteadyTest::halves): the window is its two halves; false there when the
+  // constant-speed part cannot hold them (the run is then not steady).
+  bool judged_by_halves = false;
   std::vector<std::string> overrides;  // --set key=value
 };
 

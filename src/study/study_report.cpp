@@ -147,7 +147,10 @@ std::string describe_study(const StudyConfig& c) {
     text += "\n[study.quasi_static]\nspeed = " + toml_float(c.quasi_static.speed) +
             "\nhold = " + toml_float(c.quasi_static.hold) +
             "\nrest_branches = " + (c.quasi_static.one_rest_branch ? "\"one\"" : "\"each\"") + "\n";
-  text += "\n[study.steady]\ntolerance = " + toml_float(c.steady_tolerance) + "\n";
+  text += "\n[study.steady]\ntolerance = " + toml_float(c.steady_tolerance) + "\ntest = ";
+  text += c.steady_test == SteadyTest::halves
+              ? "\"halves\"\nhalf_travel = " + std::to_string(c.steady_half_travel) + "\n"
+              : std::string("\"trend\"\n");
   return text;
 }
 

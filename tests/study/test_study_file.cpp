@@ -250,3 +250,51 @@ rest_branches = "one"
   EXPECT_NEAR(by_name.at("rest_eta")->end, quasi_static_stop + 0.004, 1e-15);
   EXPECT_EQ(by_name.count("rest_noeta"), 0u);
 }
+
+// The halves test (SteadyTest::halves) makes a speed run's window its two halves of half_travel
+// lattice spacings each when the constant-speed part holds them: the speed runs move 12 L0 after
+// a 0.5 ms ramp, so 2 x 4 L0 fit; the quasi-static run moves 4 L0 (its ramp takes part of it),
+// so it keeps its usual window (the minimum of 2 periods) and is not judged by halves. half_travel
+// only with the test, and a test the reader does not know, are errors at their key.
+TEST(StudyFile, HalvesWindowsAreTwoHalvesOfTravel) {
+  capsph::testing::TempDir dir;
+  const std::string start = smoke_study_start() + R"(speeds = [3e-2, 3e-3]
+travel = 2e-4
+speed_travel = 6e-4
+window = 0.004
+directions = ["receding"]
+interfacial = [true]
+
+[study.quasi_static]
+speed = 3e-4
+hold = 0.004
+
+[study.steady]
+tolerance = 1.0
+)";
+  const std::string path = write(dir, start + "test = \"halves\"\nhalf_travel = 4\n");
+  const StudyConfig config = read_study_file(path);
+  EXPECT_EQ(config.steady_test, capsph::SteadyTest::halves);
+  EXPECT_EQ(config.steady_half_travel, 4);
+  std::map<std::string, capsph::StudyRun> by_name;
+  for (const auto& r : capsph::plan_study(config)) by_name[r.name] = r;
+  for (const char* name : {"receding_eta_v0.03", "receding_eta_v0.003"}) {
+    EXPECT_TRUE(by_name.at(name).judged_by_halves) << name;
+    EXPECT_EQ(by_name.at(name).window_periods, 8) << name;
+  }
+  EXPECT_FALSE(by_name.at("receding_eta_quasi_static").judged_by_halves);
+  EXPECT_EQ(by_name.at("receding_eta_quasi_static").window_periods, 2);
+  // The trend test (the default) keeps the fewest periods as long as `window`.
+  const StudyConfig trend = read_study_file(write(dir, start));
+  EXPECT_EQ(trend.steady_test, capsph::SteadyTest::trend);
+  for (const auto& r : capsph::plan_study(trend)) EXPECT_FALSE(r.judged_by_halves) << r.name;
+
+  std::string file;
+  const std::string alone = error_of(start + "half_travel = 4\n", &file);
+  EXPECT_NE(alone.find(file + ":21: key 'study.steady.half_travel': only with test = \"halves\""),
+            std::string::npos)
+      << alone;
+  const std::string unknown = error_of(start + "test = \"median\"\n", &file);
+  EXPECT_NE(unknown.find(file + ":21: key 'study.steady.test'"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("\"halves\""), std::string::npos) << unknown;
+}

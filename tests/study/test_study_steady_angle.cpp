@@ -120,3 +120,47 @@ TEST(StudySteadyAngle, WholePeriodsStillSeeADrift) {
   EXPECT_NEAR(w.trend_change, 1.5, 1e-9);
   EXPECT_FALSE(w.steady);
 }
+
+// The gripping wall's swing (docs/tube.md): theta = 65 + 1.5 sin(2 pi t / 4P) on top of the
+// stick-slip of period P, over a window of 8 periods (two swings). The trend through the period
+// means reads the swing as a change of about -6 / (pi n) x 1.5 = -1.43 degrees for n = 2 swings
+// (the least-squares slope of a sine over n whole cycles; the 8 period means give -1.46):
+// beyond a tolerance of 1, "not steady". Each half of the halves test holds one whole swing, so
+// the halves' means are both 65 to round-off: steady.
+TEST(StudySteadyAngle, HalvesSeeASwingAsSteady) {
+  const double period = 2e-3, pi = 3.14159265358979323846;
+  const Signal s = sample_between(period / 40, 0.04, [&](double t) {
+    return 65 + 1.5 * std::sin(2 * pi * t / (4 * period)) + 0.8 * std::sin(2 * pi * t / period);
+  });
+  const double end = 12 * period;
+  const auto trend = capsph::periodic_window_statistics(s.t, s.theta, end, period, 8, 1.0);
+  EXPECT_NEAR(trend.trend_change, -1.46, 0.01);
+  EXPECT_FALSE(trend.steady);
+  const auto halves = capsph::halves_window_statistics(s.t, s.theta, end, period, 8, 1.0);
+  EXPECT_EQ(halves.samples, trend.samples);
+  EXPECT_NEAR(halves.mean, 65.0, 1e-9);
+  EXPECT_NEAR(halves.trend_change, 0.0, 1e-9);
+  EXPECT_TRUE(halves.steady);
+}
+
+// A drift is still seen, at half the sensitivity of the trend: the halves' centres lie half a
+// window apart, so a drift that changes theta by D over the window separates them by D / 2.
+// D = 3 degrees: 1.5 apart, above a tolerance of 1; D = 1.5: 0.75 apart, steady.
+TEST(StudySteadyAngle, HalvesStillSeeADrift) {
+  const double period = 2e-3, pi = 3.14159265358979323846;
+  for (const double change : {3.0, 1.5}) {
+    const double k = change / (8 * period);
+    const Signal s = sample_between(
+        period / 40, 0.04, [&](double t) { return 60 + k * t + std::sin(2 * pi * t / period); });
+    const auto w = capsph::halves_window_statistics(s.t, s.theta, 12 * period, period, 8, 1.0);
+    EXPECT_NEAR(w.trend_change, change / 2, 1e-9) << change;
+    EXPECT_EQ(w.steady, change / 2 < 1.0) << change;
+  }
+}
+
+// An odd number of periods has no two equal halves: never steady.
+TEST(StudySteadyAngle, HalvesNeedAnEvenWindow) {
+  const Signal s = sample_between(1e-4, 0.04, [](double) { return 65.0; });
+  EXPECT_FALSE(capsph::halves_window_statistics(s.t, s.theta, 0.03, 2e-3, 7, 1.0).steady);
+  EXPECT_TRUE(capsph::halves_window_statistics(s.t, s.theta, 0.03, 2e-3, 8, 1.0).steady);
+}
