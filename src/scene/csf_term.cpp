@@ -79,10 +79,7 @@ class CsfTerm final : public TermOnEveryBackend<CsfTerm> {
   // The capillary-wave limit dt <= 0.25 sqrt(rho h^3 / (2 pi sigma)) (Brackbill et al. 1992;
   // docs/csf.md) with the lightest liquid.
   TermTimeStepLimit time_step_limit(const Scene& scene) const override {
-    Real rho = 0;
-    for (const Material& m : scene.materials) rho = rho > 0 ? std::fmin(rho, m.density) : m.density;
-    const Real h = scene.smoothing_length();
-    return {0.25 * std::sqrt(rho * h * h * h / (2 * M_PI * sigma_)),
+    return {capillary_time_step(scene, sigma_),
             "capillary wave of [" + table() + "] (0.25 sqrt(rho h^3/(2 pi sigma)))"};
   }
 

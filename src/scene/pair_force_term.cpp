@@ -87,16 +87,12 @@ class PairForceTerm final : public TermOnEveryBackend<PairForceTerm> {
 
   Real cutoff(const Scene&) const override { return pf_.range; }
 
-  // dt <= 0.25 sqrt(rho h^3 / (2 pi sigma)) (docs/method.md section 1) with the lightest
-  // material and the continuum sigma of the strongest pair (scene/pair_force_continuum.hpp).
+  // The capillary limit with the continuum sigma of the strongest pair
+  // (scene/pair_force_continuum.hpp).
   TermTimeStepLimit time_step_limit(const Scene& scene) const override {
-    Real min_density = 1e300;
-    for (const Material& m : scene.materials) min_density = std::fmin(min_density, m.density);
     const Real sigma = strongest_continuum_surface_tension(pf_, scene.spacing);
-    if (!(sigma > 0 && min_density > 0)) return {};
-    const Real h = scene.smoothing_length();
-    return {0.25 * std::sqrt(min_density * h * h * h / (2 * M_PI * sigma)),
-            "capillary (0.25 sqrt(rho h^3/(2 pi sigma)))"};
+    if (!(sigma > 0)) return {};
+    return {capillary_time_step(scene, sigma), "capillary (0.25 sqrt(rho h^3/(2 pi sigma)))"};
   }
 
   template <class ExecSpace>

@@ -11,6 +11,7 @@
 #include "scene/scene.hpp"
 #include "forces/force_stage.hpp"
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
@@ -26,6 +27,16 @@ struct TermTimeStepLimit {
   Real seconds = 0;  // 0: none
   std::string name;
 };
+
+// The capillary-wave limit dt <= 0.25 sqrt(rho h^3 / (2 pi sigma)) (docs/method.md section 1,
+// docs/csf.md) with the scene's lightest material: the limit of every term that carries a
+// surface tension sigma (N/m).
+inline Real capillary_time_step(const Scene& scene, Real sigma) {
+  Real rho = 1e300;
+  for (const Material& m : scene.materials) rho = std::fmin(rho, m.density);
+  const Real h = scene.smoothing_length();
+  return 0.25 * std::sqrt(rho * h * h * h / (2 * M_PI * sigma));
+}
 
 class PhysicsTerm {
  public:

@@ -82,14 +82,11 @@ RunMeasurement analyse_run(const SeriesTable& series, const StudyRun& run,
     return m;
   }
   const double w = config.window, tol = config.steady_tolerance;
-  if (!run.rest && run.judged_by_halves) {
-    m.theta = halves_window_statistics(s.time, s.theta, run.motion_stop, run.lattice_period,
-                                       run.window_periods, tol);
-    m.theta_error =
-        block_standard_error(s.time, s.theta, m.theta.begin, m.theta.end, run.window_periods);
-  } else if (!run.rest && run.lattice_period > 0) {
-    m.theta = periodic_window_statistics(s.time, s.theta, run.motion_stop, run.lattice_period,
-                                         run.window_periods, tol);
+  if (!run.rest && run.lattice_period > 0) {
+    const auto statistics =
+        run.judged_by_halves ? halves_window_statistics : periodic_window_statistics;
+    m.theta =
+        statistics(s.time, s.theta, run.motion_stop, run.lattice_period, run.window_periods, tol);
     m.theta_error =
         block_standard_error(s.time, s.theta, m.theta.begin, m.theta.end, run.window_periods);
   } else if (!run.rest) {
