@@ -11,8 +11,8 @@
 //   interfacial viscous force alone, and the three as a tube scene runs them, with
 //   cases/tube_quick.toml's parameters in units of L0 (pair range 6 L0, wall range 2h = 2.6 L0,
 //   interfacial cut-off 2 L0), on a lattice whose bottom 6 rows (one pair-force range) are solid,
-//   with the grid the solver would make for the enabled terms (ForceParameters::max_cutoff:
-//   6 L0 with the pair force, else 3.9 L0).
+//   with the grid the solver would make for the enabled terms (interaction_cutoff,
+//   solver/force_stages.hpp: 6 L0 with the pair force, else 3.9 L0).
 #include "kernel_launch.hpp"
 #include "lattice_setup.hpp"
 #include "forces/momentum_pairs.hpp"
@@ -31,33 +31,35 @@ Kokkos::View<MaterialParams*, Space> make_materials() {
   return device_view("capsph::bench::materials", std::vector<MaterialParams>{water, water});
 }
 
-ForceParameters fluid_parameters(const bool artificial, const bool laminar) {
-  ForceParameters prm;
-  prm.kernel = SmoothingKernelKind::gaussian;
-  prm.h = Real(1.3) * lattice_spacing;
-  prm.alpha = artificial ? Real(0.02) : 0;
-  prm.laminar = laminar;
-  prm.gravity_y = Real(-9.81);
-  return prm;
+// The fluid's physics as a scene gives it to the fluid stages: the Gaussian kernel with
+// h = 1.3 L0, gravity, and the viscosity of the pass.
+Scene fluid_scene(const bool artificial, const bool laminar) {
+  Scene scene;
+  scene.kernel = SmoothingKernelKind::gaussian;
+  scene.spacing = lattice_spacing;
+  scene.h_over_spacing = Real(1.3);
+  scene.artificial_alpha = artificial ? Real(0.02) : 0;
+  scene.laminar_viscosity = laminar;
+  scene.gravity = {0, Real(-9.81)};
+  return scene;
 }
 
 template <class Viscosity, class S = Real, bool symmetric = false>
-void run_fluid_forces(benchmark::State& st, const ForceParameters& prm,
-                      const Viscosity& viscosity) {
+void run_fluid_forces(benchmark::State& st, const Scene& scene, const Viscosity& viscosity) {
   Lattice lat = make_lattice(static_cast<int>(st.range(0)));
   const auto materials = make_materials();
   const auto partners = make_partner_data<Exec>(materials, lat.state);
   const auto ctx = stage_context(lat, materials, partners);
-  for (const auto& stage : make_force_stages<Exec>(prm)) stage->run(ctx);  // rho and p
+  for (const auto& stage : make_fluid_stages<Exec>(scene)) stage->run(ctx);  // rho and p
   auto& s = lat.state;
   Kokkos::View<Real*, Space> p_term("capsph::bench::p_over_rho2", s.size());
   const MomentumPairs<GaussianKernel, Viscosity, Space, S> pairs{
-      lat.kernel, viscosity, partners, s.x, s.y, s.vx, s.vy, s.rho, p_term, s.mass, s.ax, s.ay};
+      {s.ax, s.ay}, lat.kernel, viscosity, partners, s.x, s.y, s.vx, s.vy, s.rho, p_term, s.mass};
   run_timed(st, [&] {
     Kokkos::parallel_for("capsph::pressure_term", Kokkos::RangePolicy<Exec>(0, s.size()),
                          PressureTerm<Space>{s.p, s.rho, p_term});
     Kokkos::parallel_for("capsph::body_force", Kokkos::RangePolicy<Exec>(0, s.size()),
-                         BodyForce<Space>{s.ax, s.ay, s.kind, prm.gravity_x, prm.gravity_y});
+                         BodyForce<Space>{s.ax, s.ay, s.kind, scene.gravity[0], scene.gravity[1]});
     if constexpr (symmetric)
       sweep_pairs<Exec>("capsph::fluid_forces", pairs, ctx.fluid);
     else
@@ -71,25 +73,24 @@ void run_fluid_forces(benchmark::State& st, const ForceParameters& prm,
 const ArtificialViscosity dam_break_viscosity{Real(0.02), 0, Real(1.3) * lattice_spacing};
 
 void fluid_forces_pressure(benchmark::State& st) {
-  run_fluid_forces(st, fluid_parameters(false, false), NoViscosity{});
+  run_fluid_forces(st, fluid_scene(false, false), NoViscosity{});
 }
 void fluid_forces_artificial(benchmark::State& st) {
-  run_fluid_forces(st, fluid_parameters(true, false), dam_break_viscosity);
+  run_fluid_forces(st, fluid_scene(true, false), dam_break_viscosity);
 }
 // The same pass with float pair sums (mixed precision).
 void fluid_forces_artificial_float(benchmark::State& st) {
-  run_fluid_forces<ArtificialViscosity, float>(st, fluid_parameters(true, false),
-                                               dam_break_viscosity);
+  run_fluid_forces<ArtificialViscosity, float>(st, fluid_scene(true, false), dam_break_viscosity);
 }
 // The symmetric row sweep of the same pass (the solver's loop on CPU threads).
 void fluid_forces_artificial_symmetric(benchmark::State& st) {
   if (skipped_off_cpu_threads(st)) return;
-  run_fluid_forces<ArtificialViscosity, Real, true>(st, fluid_parameters(true, false),
+  run_fluid_forces<ArtificialViscosity, Real, true>(st, fluid_scene(true, false),
                                                     dam_break_viscosity);
 }
 void fluid_forces_artificial_laminar(benchmark::State& st) {
   run_fluid_forces(
-      st, fluid_parameters(true, true),
+      st, fluid_scene(true, true),
       ArtificialAnd<LaminarViscosity>{dam_break_viscosity, {Real(1.3) * lattice_spacing}});
 }
 
@@ -139,26 +140,21 @@ max = [0.5, 0.5]
 
 void run_capillary(benchmark::State& st, const CapillaryTerms terms,
                    const Precision precision = Precision::double_) {
-  ForceParameters prm = fluid_parameters(false, false);  // h and the kernel: max_cutoff()
-  prm.precision = precision;
   const Scene scene = capillary_terms_scene(terms, precision);
-  for (const auto& term : scene.terms)
-    prm.terms_cutoff = std::fmax(prm.terms_cutoff, term->cutoff(scene));
   LatticeOptions options;
   options.solid_rows = wall_rows;
-  options.max_cutoff = prm.max_cutoff();
+  options.max_cutoff = interaction_cutoff(scene);
   Lattice lat = make_lattice(static_cast<int>(st.range(0)), options);
   const auto materials = make_materials();
   const auto ctx = stage_context(lat, materials, make_partner_data<Exec>(materials, lat.state));
-  // The scene's stages after density, EOS and momentum: the capillary ones.
-  ForceStages<Exec> stages = make_force_stages<Exec>(prm);
-  stages.erase(stages.begin(), stages.begin() + 3);
+  // The scene's stages after the fluid's: the capillary ones.
+  ForceStages<Exec> stages;
   for (const auto& term : scene.terms) term->append_stages(stages, scene);
   run_timed(st, [&] {
     for (const auto& stage : stages) stage->run(ctx);
   });
   set_counters(st, lat.state.size(),
-               count_pairs(lat.cells, lat.state, prm.terms_cutoff, PairPass::force_pass),
+               count_pairs(lat.cells, lat.state, terms_cutoff(scene), PairPass::force_pass),
                lat.cells);
 }
 

@@ -13,7 +13,7 @@ namespace capsph {
 
 // S: the arithmetic of the pair sums (double, or float in mixed and float precision).
 template <class Shape, class MemorySpace, class PairArithmetic = Real>
-struct CohesionPairs {
+struct CohesionPairs : AccelerationSink<MemorySpace, PairArithmetic> {
   using S = PairArithmetic;
   using Index = LaneIndex<S>;  // no 32-bit data in the double loop: one AVX-512 vector
   static constexpr int width = 2;
@@ -25,7 +25,6 @@ struct CohesionPairs {
   int num_materials;
   PartnerData<MemorySpace> partners;  // the material id and 1/m as Reals (partner_data.hpp)
   RealView x, y;
-  AccelerationSink<MemorySpace, S> acceleration;  // ax, ay
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return shape.range(); }
 
@@ -50,16 +49,6 @@ struct CohesionPairs {
     to_i[1] = fi * d.ry;
     to_j[0] = -fj * d.rx;
     to_j[1] = -fj * d.ry;
-  }
-  KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[2]) const {
-    acceleration.add(i, sum);
-  }
-  KOKKOS_FORCEINLINE_FUNCTION void given(const PairIndex j, const S (&share)[2],
-                                         const bool inside) const {
-    acceleration.give(j, share, inside);
-  }
-  KOKKOS_INLINE_FUNCTION void swept(const int i, const Real (&sum)[2]) const {
-    acceleration.add(i, sum);
   }
 };
 

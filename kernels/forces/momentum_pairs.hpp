@@ -20,7 +20,7 @@ namespace capsph {
 
 // S: the arithmetic of the pair sums (double, or float in mixed and float precision).
 template <class Kernel, class Viscosity, class MemorySpace, class PairArithmetic = Real>
-struct MomentumPairs {
+struct MomentumPairs : AccelerationSink<MemorySpace, PairArithmetic> {
   using S = PairArithmetic;
   static constexpr int width = 2;
   static constexpr bool zero_beyond_cutoff = true;  // grad W is
@@ -31,8 +31,7 @@ struct MomentumPairs {
   Viscosity viscosity;
   PartnerData<MemorySpace> partners;  // sound speed, viscosity
   RealView x, y;
-  ConstRealView vx, vy, rho, p_over_rho2, mass;   // p_over_rho2: PressureTerm, P / rho^2
-  AccelerationSink<MemorySpace, S> acceleration;  // ax, ay
+  ConstRealView vx, vy, rho, p_over_rho2, mass;  // p_over_rho2: PressureTerm, P / rho^2
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return kernel.support(); }
 
@@ -78,16 +77,6 @@ struct MomentumPairs {
     to_j[0] = o.m_i * px;
     to_j[1] = o.m_i * py;
     viscosity.laminar(s, o.m_i, mj, to_i, to_j);
-  }
-  KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[2]) const {
-    acceleration.add(i, sum);
-  }
-  KOKKOS_FORCEINLINE_FUNCTION void given(const PairIndex j, const S (&share)[2],
-                                         const bool inside) const {
-    acceleration.give(j, share, inside);
-  }
-  KOKKOS_INLINE_FUNCTION void swept(const int i, const Real (&sum)[2]) const {
-    acceleration.add(i, sum);
   }
 };
 

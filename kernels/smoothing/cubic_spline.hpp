@@ -5,26 +5,17 @@
 #include "core/types.hpp"
 #include "smoothing/radial_kernel.hpp"
 
-#include <type_traits>
-
 namespace capsph {
 
 struct CubicSplineKernel : FromRadius<CubicSplineKernel> {
   static constexpr const char* name = "cubic_spline";
   static constexpr Real support_factor = 2;
 
-  Real h = 1, inv_h = 1, norm = 1;
-
   CubicSplineKernel() = default;
-  explicit CubicSplineKernel(Real smoothing_length)
-      : h(smoothing_length),
-        inv_h(1 / smoothing_length),
-        norm(10 / (7 * Real(3.14159265358979323846) * smoothing_length * smoothing_length)) {}
+  explicit CubicSplineKernel(Real smoothing_length) : FromRadius(smoothing_length, 10, 7) {}
 
-  KOKKOS_INLINE_FUNCTION Real support() const { return support_factor * h; }
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION S value(const S r) const {
-    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
     const S q = r * S(inv_h);
     if (q < 1) return S(norm) * (1 - S(1.5) * q * q + S(0.75) * q * q * q);
     if (q < 2) {
@@ -36,7 +27,6 @@ struct CubicSplineKernel : FromRadius<CubicSplineKernel> {
   // (1/r) dW/dr: dW/dq = norm (-3q + 2.25q^2) for q < 1 and -0.75 norm (2 - q)^2 for q < 2.
   template <class S>
   KOKKOS_FORCEINLINE_FUNCTION S gradient_factor(const S r) const {
-    static_assert(std::is_floating_point_v<S>, "a kernel evaluates in float or double");
     const S q = r * S(inv_h);
     const S norm_h2 = S(norm * (inv_h * inv_h));
     if (q < 1) return norm_h2 * (-3 + S(2.25) * q);

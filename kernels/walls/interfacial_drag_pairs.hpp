@@ -10,7 +10,7 @@
 namespace capsph {
 
 template <class MemorySpace, class PairArithmetic = Real>
-struct InterfacialDragPairs {
+struct InterfacialDragPairs : AccelerationSink<MemorySpace, PairArithmetic> {
   using S = PairArithmetic;
   static constexpr int width = 2;
   static constexpr bool zero_beyond_cutoff = true;
@@ -18,7 +18,6 @@ struct InterfacialDragPairs {
 
   Real eta, cut;  // eta* (Pa s), L0^S (m)
   RealView x, y, vx, vy, mass;
-  AccelerationSink<MemorySpace, S> acceleration;  // ax, ay
 
   // A hair beyond L0^S, so that the traversal's strict r < cutoff keeps the pairs at exactly
   // r = L0^S, which a lattice has and the method's r <= L0^S counts.
@@ -38,9 +37,6 @@ struct InterfacialDragPairs {
     to_i[0] = f * S(o.vxi - vx(j));
     to_i[1] = f * S(o.vyi - vy(j));
     to_j[0] = to_j[1] = 0;  // solids feel nothing
-  }
-  KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[2]) const {
-    acceleration.add(i, sum);
   }
 };
 

@@ -12,7 +12,7 @@
 namespace capsph {
 
 template <class MemorySpace, class PairArithmetic = Real>
-struct RepulsiveWallPairs {
+struct RepulsiveWallPairs : AccelerationSink<MemorySpace, PairArithmetic> {
   using S = PairArithmetic;
   static constexpr int width = 2;
   static constexpr bool zero_beyond_cutoff = true;  // (2 - q)^5 vanishes at q = 2
@@ -20,7 +20,6 @@ struct RepulsiveWallPairs {
 
   Real k_over_beta, h;
   RealView x, y, mass;
-  AccelerationSink<MemorySpace, S> acceleration;  // ax, ay
 
   KOKKOS_INLINE_FUNCTION Real cutoff() const { return 2 * h; }
 
@@ -41,9 +40,6 @@ struct RepulsiveWallPairs {
     to_i[0] = f * d.rx;
     to_i[1] = f * d.ry;
     to_j[0] = to_j[1] = 0;  // solids feel nothing
-  }
-  KOKKOS_INLINE_FUNCTION void gathered(const int i, const Own&, const Real (&sum)[2]) const {
-    acceleration.add(i, sum);
   }
 };
 

@@ -26,7 +26,7 @@ class PerPairStage final : public ForceStage<ExecSpace> {
     auto& s = ctx.state;
     fluid_solid_pairs<ExecSpace>("capsph::interfacial_viscosity",
                                  InterfacialDragPairs<typename ExecSpace::memory_space, S>{
-                                     eta_, cutoff_, s.x, s.y, s.vx, s.vy, s.mass, s.ax, s.ay},
+                                     {s.ax, s.ay}, eta_, cutoff_, s.x, s.y, s.vx, s.vy, s.mass},
                                  ctx);
   }
 

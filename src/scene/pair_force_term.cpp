@@ -39,8 +39,8 @@ class PairForceStage final : public ForceStage<ExecSpace> {
 
   void run(const StageContext<ExecSpace>& ctx) const override {
     auto& s = ctx.state;
-    const CohesionPairs<Shape, Space, S> pairs{shape_, strength_, n_,   ctx.partners,
-                                               s.x,    s.y,       s.ax, s.ay};
+    const CohesionPairs<Shape, Space, S> pairs{{s.ax, s.ay}, shape_, strength_, n_,
+                                               ctx.partners, s.x,    s.y};
     fluid_pairs<ExecSpace>("capsph::pair_force", pairs, ctx);
     fluid_solid_pairs<ExecSpace>("capsph::pair_force_walls", pairs, ctx);
   }

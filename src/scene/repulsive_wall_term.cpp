@@ -24,7 +24,7 @@ class RepulsiveWallStage final : public ForceStage<ExecSpace> {
     auto& s = ctx.state;
     fluid_solid_pairs<ExecSpace>("capsph::repulsive_wall",
                                  RepulsiveWallPairs<typename ExecSpace::memory_space, S>{
-                                     k_over_beta_, h_, s.x, s.y, s.mass, s.ax, s.ay},
+                                     {s.ax, s.ay}, k_over_beta_, h_, s.x, s.y, s.mass},
                                  ctx);
   }
 

@@ -17,15 +17,7 @@ constexpr Real pi = 3.14159265358979323846;
 constexpr Real boundary_tolerance = 1e-6;
 
 LatticeSite site(int source, Real x, Real y, Real area, const SurfaceDistance& s) {
-  LatticeSite out;
-  out.x = x;
-  out.y = y;
-  out.source = source;
-  out.area = area;
-  out.nx = s.nx;
-  out.ny = s.ny;
-  out.depth = s.depth;
-  return out;
+  return LatticeSite{x, y, source, area, s.nx, s.ny, s.depth};  // part: none
 }
 
 // ---- Circles ------------------------------------------------------------------------------

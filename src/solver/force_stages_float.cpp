@@ -1,7 +1,7 @@
-// The force stages with pair sums in float (mixed and float precision), on every enabled backend
+// The fluid stages with pair sums in float (mixed and float precision), on every enabled backend
 // (force_stages.hpp).
 #include "solver/force_stages_impl.hpp"
 
 namespace capsph {
-CAPSPH_INSTANTIATE_FORCE_STAGES(float)
+CAPSPH_INSTANTIATE_FLUID_STAGES(float)
 }  // namespace capsph

@@ -51,35 +51,7 @@ struct MaxAcceleration {
   }
 };
 
-ForceParameters force_parameters(const Scene& scene) {
-  ForceParameters p;
-  p.kernel = scene.kernel;
-  p.precision = scene.precision;
-  p.h = scene.smoothing_length();
-  p.alpha = scene.artificial_alpha;
-  p.beta = scene.artificial_beta;
-  p.laminar = scene.laminar_viscosity;
-  p.fluid_only_density = scene.density_from_fluid_only;
-  p.clamp_negative_pressure = scene.clamp_negative_pressure;
-  p.gravity_x = scene.gravity[0];
-  p.gravity_y = scene.gravity[1];
-  // The wall model (scene.walls, docs/walls.md); the reader has made density_from_fluid_only
-  // agree with it, so what the run record says is what runs.
-  p.solids_in_sums = scene.boundary.model != WallModel::repulsive;
-  p.extrapolated_walls = scene.boundary.model == WallModel::extrapolated;
-  p.solid_viscous_coupling = scene.boundary.viscous == WallViscous::no_slip ? 1 : 0;
-  for (const auto& term : scene.terms)
-    p.terms_cutoff = std::fmax(p.terms_cutoff, term->cutoff(scene));
-  return p;
-}
-
 }  // namespace
-
-Real ForceParameters::max_cutoff() const {
-  Real c = smoothing_support_factor(kernel) * h;
-  if (terms_cutoff > 0) c = std::fmax(c, terms_cutoff);
-  return c;
-}
 
 template <class ExecSpace>
 Simulation<ExecSpace>::~Simulation() = default;
@@ -122,16 +94,16 @@ Simulation<ExecSpace>::Simulation(const Scene& scene, const ParticleState<Kokkos
 template <class ExecSpace>
 Simulation<ExecSpace>::Simulation(const Scene& scene,
                                   const ParticleState<Kokkos::HostSpace>& initial, SetUpOnly)
-    : scene_(scene), params_(force_parameters(scene)) {
+    : scene_(scene), cutoff_(capsph::interaction_cutoff(scene)) {
   deep_copy_state(state_, initial);
   partners_ = allocate_partner_data<memory_space>(state_.size());
 
   // Materials and the limits that depend only on them.
   auto mats = Kokkos::View<MaterialParams*, Kokkos::HostSpace>("materials", scene.materials.size());
-  limit_inputs_.h = params_.h;
-  const Real lattice_sum = with_smoothing_kernel(params_.kernel, params_.h, [&](auto kernel) {
-    return lattice_kernel_sum(kernel, scene.spacing);
-  });
+  const Real h = scene.smoothing_length();
+  limit_inputs_.h = h;
+  const Real lattice_sum = with_smoothing_kernel(
+      scene.kernel, h, [&](auto kernel) { return lattice_kernel_sum(kernel, scene.spacing); });
   for (std::size_t k = 0; k < scene.materials.size(); ++k) {
     const Material& m = scene.materials[k];
     mats(k) = make_material_params(m.density, m.sound_speed, m.eos_exponent, m.background_pressure,
@@ -168,14 +140,12 @@ Simulation<ExecSpace>::Simulation(const Scene& scene,
   // support^2 of candidates per particle instead of 9 (cell_grid.hpp, docs/performance.md); the
   // longer-ranged capillary loops walk more.
   // The grid holds every search: the largest cut-off plus the skin (docs/solver.md).
-  const Real support = smoothing_support_factor(params_.kernel) * params_.h;
+  const Real support = smoothing_support_factor(scene.kernel) * h;
   skin_ = scene.skin_over_spacing * scene.spacing;
   cells_.set_skin(skin_);
-  grid_ =
-      make_cell_grid(scene.domain, params_.max_cutoff() + skin_, scene.periodic_x, scene.periodic_y,
-                     support / columns_per_support, support / cells_per_support);
-  stages_ = make_force_stages<ExecSpace>(params_);
-  for (const auto& term : scene.terms) term->append_stages(stages_, scene);
+  grid_ = make_cell_grid(scene.domain, cutoff_ + skin_, scene.periodic_x, scene.periodic_y,
+                         support / columns_per_support, support / cells_per_support);
+  stages_ = make_force_stages<ExecSpace>(scene);
   for (std::size_t i = 0; i < initial.size(); ++i)
     n_fluid_ += initial.kind(i) == static_cast<int>(ParticleKind::fluid);
 }
@@ -203,7 +173,7 @@ void Simulation<ExecSpace>::build_neighbours(const RestartPoint* binned) {
   // solids outside them keep their last density and pressure, which the output shows).
   fill_partner_data<ExecSpace>(partners_, materials_, state_);
   contacts_.build(cells_.view(Segment::fluid), cells_.binned_x(), cells_.binned_y(), n_fluid_,
-                  static_cast<int>(state_.size()), params_.max_cutoff() + skin_);
+                  static_cast<int>(state_.size()), cutoff_ + skin_);
 }
 
 template <class ExecSpace>

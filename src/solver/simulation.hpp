@@ -24,26 +24,6 @@ struct DivergenceError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Per-step physics parameters the force evaluation needs, resolved from the scene once.
-struct ForceParameters {
-  SmoothingKernelKind kernel = SmoothingKernelKind::gaussian;
-  Precision precision = Precision::double_;  // the pair sums compute in float unless double
-  Real h = 0;
-  Real alpha = 0, beta = 0;  // artificial viscosity
-  bool laminar = false;
-  bool fluid_only_density = false;
-  bool clamp_negative_pressure = true;
-  bool solids_in_sums = true;       // false with the repulsive wall model
-  bool extrapolated_walls = false;  // solids' p and rho extrapolated from the fluid (docs/walls.md)
-  Real solid_viscous_coupling = 1;  // 1: no-slip walls in the laminar term, 0: free slip
-  Real gravity_x = 0, gravity_y = 0;
-
-  Real terms_cutoff = 0;  // the largest of the self-owned terms' (scene/physics_term.hpp)
-
-  // Largest interaction distance of any enabled term (the neighbour grid's cell size).
-  Real max_cutoff() const;
-};
-
 // What a Simulation holds besides the particles and the scene: enough, with the state in its
 // current order, to continue a run bit for bit (solver/checkpoint.hpp stores it).
 struct RestartPoint {
@@ -101,8 +81,8 @@ class Simulation {
   // Neighbour builds so far (the cell list is reused while no particle has moved more than
   // half the skin since the last, docs/solver.md).
   long neighbour_builds() const { return builds_; }
-  // The largest interaction distance of the scene's terms (the list's reach is this + the skin).
-  Real interaction_cutoff() const { return params_.max_cutoff(); }
+  // The largest interaction distance of the scene's stages (the list's reach is this + the skin).
+  Real interaction_cutoff() const { return cutoff_; }
 
   // Host view of the state: no copy on host backends.
   ParticleState<Kokkos::HostSpace> host_state() const;
@@ -125,7 +105,7 @@ class Simulation {
   [[noreturn]] void diagnose_nonfinite() const;
 
   Scene scene_;
-  ForceParameters params_;
+  Real cutoff_ = 0;  // interaction_cutoff(scene_), solver/force_stages.hpp
   State state_;
   CellGrid grid_;
   CellList<ExecSpace> cells_;

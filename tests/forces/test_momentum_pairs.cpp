@@ -133,12 +133,10 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
   Kokkos::parallel_for(Kokkos::RangePolicy<ExecSpace>(0, n),
                        PressureTerm<Space>{s.p, s.rho, p_term});
   using Fluid = MomentumPairs<GaussianKernel, Viscosity, Space, S>;
-  const Fluid fluid{kernel,   make_viscosity<Viscosity, Space>(h),
-                    partners, s.x,
-                    s.y,      s.vx,
-                    s.vy,     s.rho,
-                    p_term,   s.mass,
-                    s.ax,     s.ay};
+  const Fluid fluid{{s.ax, s.ay}, kernel, make_viscosity<Viscosity, Space>(h),
+                    partners,     s.x,    s.y,
+                    s.vx,         s.vy,   s.rho,
+                    p_term,       s.mass};
   if (how == Traversal::brute_force) {
     // Every pair, periodic images by the minimum image, in Real.
     const auto host = create_host_copy(s);
@@ -146,13 +144,14 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
     Accelerations a{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
     const auto hp =
         make_partner_data<Kokkos::DefaultHostExecutionSpace>(two_materials<Host>(), host);
-    using HostFluid = MomentumPairs<GaussianKernel, Viscosity, Host, S>;
-    const HostFluid hf{kernel,    make_viscosity<Viscosity, Host>(h),
-                       hp,        host.x,
-                       host.y,    host.vx,
-                       host.vy,   host.rho,
-                       host_term, host.mass,
-                       host.ax,   host.ay};
+    // The term on the host copy, with a viscosity policy bound to the host's views.
+    auto on_host = [&](const auto& viscosity) {
+      using HostViscosity = std::decay_t<decltype(viscosity)>;
+      return MomentumPairs<GaussianKernel, HostViscosity, Host, S>{
+          {host.ax, host.ay}, kernel,    viscosity, hp, host.x, host.y, host.vx, host.vy,
+          host.rho,           host_term, host.mass};
+    };
+    const auto hf = on_host(make_viscosity<Viscosity, Host>(h));
     auto walk = [&](const auto& term, int i, int j_begin, int j_end) {
       const auto own = term.own(i);
       const double cut2 = term.cutoff() * term.cutoff();
@@ -172,14 +171,7 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
       walk(hf, i, 0, n_fluid);
       // The walk sums no-slip walls (the only wall policy with views to rebind to the host).
       if constexpr (std::is_same_v<WallViscosity, MorrisWallViscosity<Space>>) {
-        const MomentumPairs<GaussianKernel, MorrisWallViscosity<Host>, Host, S> hw{
-            kernel,    bind_to_state(MorrisWallViscosity<Host>{h, {}, {}, {}}, host),
-            hp,        host.x,
-            host.y,    host.vx,
-            host.vy,   host.rho,
-            host_term, host.mass,
-            host.ax,   host.ay};
-        walk(hw, i, n_fluid, n);
+        walk(on_host(bind_to_state(MorrisWallViscosity<Host>{h, {}, {}, {}}, host)), i, n_fluid, n);
       }
     }
     return a;
@@ -195,12 +187,10 @@ Accelerations accelerations(const Configuration& c, const Traversal how) {
   if (!swept) gather_pairs<ExecSpace>("fluid", fluid, list.view(Segment::fluid), 0, n_fluid, true);
   if constexpr (!std::is_void_v<WallViscosity>) {
     const MomentumPairs<GaussianKernel, WallViscosity, Space, S> wall{
-        kernel,   bind_to_state(make_viscosity<WallViscosity, Space>(h), s),
-        partners, s.x,
-        s.y,      s.vx,
-        s.vy,     s.rho,
-        p_term,   s.mass,
-        s.ax,     s.ay};
+        {s.ax, s.ay}, kernel, bind_to_state(make_viscosity<WallViscosity, Space>(h), s),
+        partners,     s.x,    s.y,
+        s.vx,         s.vy,   s.rho,
+        p_term,       s.mass};
     gather_pairs<ExecSpace>("walls", wall, list.view(Segment::solid), 0, n_fluid, false);
   }
   const auto host = create_host_copy(s);  // fences

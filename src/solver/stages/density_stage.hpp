@@ -7,6 +7,7 @@
 // model's none.
 #include "density/density_pairs.hpp"
 #include "forces/force_stage.hpp"
+#include "scene/scene.hpp"
 
 namespace capsph {
 
@@ -14,6 +15,16 @@ struct DensityStageOptions {
   bool solids_contribute = true;  // to the fluid's sums (and their own, with solid_density)
   bool solid_density = false;     // solids sum their own density (the dynamic model)
 };
+
+// The options of the scene's wall model and density summation; the reader has made
+// density_summation agree with the model (scene/scene_boundary.cpp), so the record says what runs.
+inline DensityStageOptions density_stage_options(const Scene& scene) {
+  const bool solids_in_sums = scene.boundary.model != WallModel::repulsive;
+  DensityStageOptions o;
+  o.solids_contribute = solids_in_sums && !scene.density_from_fluid_only;
+  o.solid_density = solids_in_sums && scene.boundary.model != WallModel::extrapolated;
+  return o;
+}
 
 template <class ExecSpace, class Kernel, class S>
 class DensityStage final : public ForceStage<ExecSpace> {
