@@ -27,12 +27,14 @@ using namespace capsph;
 
 constexpr double spacing = 2.5e-5, sigma = 0.073;
 
-std::string scene_text(const std::string& domain, const std::string& block) {
-  return "[domain]\n" + domain +
-         "[discretisation]\nspacing = 2.5e-5\nh_over_spacing = 1.3\n"
-         "[time]\nend = 1e-3\n"
-         "[[material]]\nname = \"liquid\"\ndensity = 1000.0\nsound_speed = 10.0\n" +
-         block + "[csf]\nsurface_tension = 0.073\n";
+// A liquid at L0 = 25 um with the CSF term: the [domain] keys and the [[block]] table given.
+Scene csf_scene(const std::string& domain, const std::string& block, const std::string& file) {
+  return parse_scene("[domain]\n" + domain +
+                         "[discretisation]\nspacing = 2.5e-5\nh_over_spacing = 1.3\n"
+                         "[time]\nend = 1e-3\n"
+                         "[[material]]\nname = \"liquid\"\ndensity = 1000.0\nsound_speed = 10.0\n" +
+                         block + "[csf]\nsurface_tension = 0.073\n",
+                     file);
 }
 
 // One CSF evaluation of `scene`'s particles (in the cell list's order): the passes run as gathers
@@ -107,12 +109,11 @@ TYPED_TEST_SUITE(CsfOperatorTest, capsph::testing::Backends, capsph::testing::Ba
 
 TYPED_TEST(CsfOperatorTest, DiscHasCurvatureOneOverR) {
   const double R = 20 * spacing;
-  const Scene scene =
-      parse_scene(scene_text("min = [-1e-3, -1e-3]\nmax = [1e-3, 1e-3]\n",
-                             "[[block]]\nname = \"drop\"\nshape = \"disc\"\nmaterial = \"liquid\"\n"
-                             "center = [0.0, 0.0]\nradius = 5e-4\n"),
-                  "disc.toml");
-  const Evaluated e = evaluate_csf<TypeParam>(scene);
+  const Evaluated e = evaluate_csf<TypeParam>(
+      csf_scene("min = [-1e-3, -1e-3]\nmax = [1e-3, 1e-3]\n",
+                "[[block]]\nname = \"drop\"\nshape = \"disc\"\nmaterial = \"liquid\"\n"
+                "center = [0.0, 0.0]\nradius = 5e-4\n",
+                "disc.toml"));
   const auto& s = e.state;
   int with_normal = 0;
   double worst_alignment = 1, sum = 0, sum2 = 0, deepest = R;
@@ -173,12 +174,11 @@ TYPED_TEST(CsfOperatorTest, DiscHasCurvatureOneOverR) {
 
 TYPED_TEST(CsfOperatorTest, SlabSurfaceCarriesHalfTheColourJump) {
   // 40 columns x 24 rows, periodic in x, free at top and bottom.
-  const Scene scene = parse_scene(
-      scene_text("min = [0.0, -1e-3]\nmax = [1e-3, 1e-3]\nperiodic_x = true\n",
-                 "[[block]]\nname = \"slab\"\nmaterial = \"liquid\"\nmin = [0.0, -3e-4]\n"
-                 "max = [1e-3, 3e-4]\n"),
-      "slab.toml");
-  const Evaluated e = evaluate_csf<TypeParam>(scene);
+  const Evaluated e = evaluate_csf<TypeParam>(
+      csf_scene("min = [0.0, -1e-3]\nmax = [1e-3, 1e-3]\nperiodic_x = true\n",
+                "[[block]]\nname = \"slab\"\nmaterial = \"liquid\"\nmin = [0.0, -3e-4]\n"
+                "max = [1e-3, 3e-4]\n",
+                "slab.toml"));
   double top = 0, kappa = 0;
   int columns = 40;
   for (std::size_t i = 0; i < e.state.size(); ++i) {
@@ -198,12 +198,11 @@ TYPED_TEST(CsfOperatorTest, SlabSurfaceCarriesHalfTheColourJump) {
 }
 
 TYPED_TEST(CsfOperatorTest, StageMatchesGathers) {
-  const Scene scene = parse_scene(
-      scene_text("min = [-1e-3, -1e-3]\nmax = [1e-3, 1e-3]\n",
-                 "[[block]]\nname = \"drop\"\nshape = \"polygon\"\nmaterial = \"liquid\"\n"
-                 "vertices = [[-4e-4, -3e-4], [4e-4, -2e-4], [1e-4, 4e-4]]\n"),
-      "triangle.toml");
-  const Evaluated e = evaluate_csf<TypeParam>(scene);
+  const Evaluated e = evaluate_csf<TypeParam>(
+      csf_scene("min = [-1e-3, -1e-3]\nmax = [1e-3, 1e-3]\n",
+                "[[block]]\nname = \"drop\"\nshape = \"polygon\"\nmaterial = \"liquid\"\n"
+                "vertices = [[-4e-4, -3e-4], [4e-4, -2e-4], [1e-4, 4e-4]]\n",
+                "triangle.toml"));
   double worst = 0, largest = 0;
   for (std::size_t i = 0; i < e.state.size(); ++i) {
     worst = std::fmax(worst, std::hypot(e.state.ax(i) - e.ax[i], e.state.ay(i) - e.ay[i]));
