@@ -1,7 +1,7 @@
 // Simulation<ExecSpace>: set-up, the step, time-step control and the first diagnosis.
 // Instantiated for every backend of the build (core/execution_spaces.hpp; end of file).
-// Over 400 lines: set-up, step and diagnosis share the private state of one class; the physics
-// they run lives in the stages (solver/force_stages.hpp) and the self-owned terms.
+// The physics the step runs lives in the stages (solver/force_stages.hpp) and the self-owned
+// terms.
 #include "solver/simulation.hpp"
 
 #include "core/execution_spaces.hpp"
