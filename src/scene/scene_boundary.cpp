@@ -1,4 +1,5 @@
 #include "scene/scene_boundary.hpp"
+#include "scene/physics_table.hpp"
 
 namespace capsph::detail {
 
@@ -20,9 +21,7 @@ const char* wall_viscous_name(WallViscous viscous) {
 
 void read_boundary(const Table& top, Scene& scene) {
   const Table t = top.table("boundary", "[boundary]", {"model", "viscous"});
-  const Table physics = top.table("physics", "[physics]",
-                                  {"gravity", "artificial_viscosity", "laminar_viscosity",
-                                   "density_summation", "clamp_negative_pressure"});
+  const Table physics = physics_table(top);
   // Without [boundary] a scene keeps the model its other tables imply: Monaghan-Kajtar walls
   // alone when [repulsive_wall] is on, dynamic solids otherwise.
   const bool wall_force = scene.term("repulsive_wall") != nullptr;

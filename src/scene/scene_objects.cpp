@@ -1,4 +1,5 @@
 #include "scene/scene_objects.hpp"
+#include "scene/physics_table.hpp"
 
 #include "scene/scene_shapes.hpp"
 
@@ -205,9 +206,7 @@ void check_viscosity(const Table& top, const Scene& scene) {
     if (b.kind == ParticleKind::fluid &&
         scene.materials[static_cast<std::size_t>(b.material)].viscosity > 0)
       return;
-  const Table physics =
-      top.table("physics", "[physics]",
-                {"gravity", "artificial_viscosity", "laminar_viscosity", "density_summation"});
+  const Table physics = physics_table(top);
   physics.fail("laminar_viscosity",
                "laminar viscosity is on but no fluid block's material has a viscosity > 0 "
                "(material.<name>.viscosity, Pa s)");

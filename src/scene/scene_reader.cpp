@@ -1,6 +1,7 @@
 // Reading a scene: parse, override, interpret the global tables, then the objects
 // (scene_objects.cpp), then check the particle layout (particle_builder.cpp).
 #include "scene/scene_reader.hpp"
+#include "scene/physics_table.hpp"
 #include "scene/scene_precision.hpp"
 
 #include "scene/scene_boundary.hpp"
@@ -144,9 +145,7 @@ void read_time(const Table& top, Scene& scene) {
 }
 
 void read_physics(const Table& top, Scene& scene) {
-  const Table t = top.table("physics", "[physics]",
-                            {"gravity", "artificial_viscosity", "laminar_viscosity",
-                             "density_summation", "clamp_negative_pressure"});
+  const Table t = physics_table(top);
   scene.gravity = t.vec2("gravity", "m/s^2", Vec2{0, 0});
   const Table av =
       t.table("artificial_viscosity", "[physics.artificial_viscosity]", {"alpha", "beta"});
@@ -162,9 +161,7 @@ void read_physics(const Table& top, Scene& scene) {
 // it collapses the outer rows into a dense skin, docs/capillary.md); the bulk pressure that
 // balances cohesion is positive and unaffected.
 void read_pressure_clamp(const Table& top, Scene& scene) {
-  const Table t = top.table("physics", "[physics]",
-                            {"gravity", "artificial_viscosity", "laminar_viscosity",
-                             "density_summation", "clamp_negative_pressure"});
+  const Table t = physics_table(top);
   scene.clamp_negative_pressure = t.boolean("clamp_negative_pressure", true);
 }
 
