@@ -105,6 +105,9 @@ enum class WallViscous { no_slip, free_slip };
 struct WallTreatment {
   WallModel model = WallModel::dynamic;
   WallViscous viscous = WallViscous::no_slip;
+  // Whether solids take part in the density, pressure and viscous sums (all but the repulsive
+  // model).
+  bool solids_in_sums() const { return model != WallModel::repulsive; }
 };
 
 // A contact-angle probe (docs/method.md section 7, analysis/contact_angle.hpp): a straight wall on

@@ -16,8 +16,9 @@
 
 namespace capsph {
 
+// The terms append to the same list (scene/physics_term.hpp).
 template <class ExecSpace>
-using ForceStages = std::vector<std::unique_ptr<ForceStage<ExecSpace>>>;
+using ForceStages = TermStages<ExecSpace>;
 
 // The fluid stages with pair sums in arithmetic S.
 template <class ExecSpace, class S>

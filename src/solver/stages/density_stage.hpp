@@ -19,7 +19,7 @@ struct DensityStageOptions {
 // The options of the scene's wall model and density summation; the reader has made
 // density_summation agree with the model (scene/scene_boundary.cpp), so the record says what runs.
 inline DensityStageOptions density_stage_options(const Scene& scene) {
-  const bool solids_in_sums = scene.boundary.model != WallModel::repulsive;
+  const bool solids_in_sums = scene.boundary.solids_in_sums();
   DensityStageOptions o;
   o.solids_contribute = solids_in_sums && !scene.density_from_fluid_only;
   o.solid_density = solids_in_sums && scene.boundary.model != WallModel::extrapolated;

@@ -71,8 +71,7 @@ std::unique_ptr<ForceStage<ExecSpace>> make_momentum_stage(const Scene& scene,
   const Morris morris{h, {}, {}, {}};  // the wall data bound at each evaluation
   auto make = [&](auto fluid, auto wall) -> std::unique_ptr<ForceStage<ExecSpace>> {
     return std::make_unique<MomentumStage<ExecSpace, Kernel, decltype(fluid), decltype(wall), S>>(
-        kernel, fluid, wall, scene.gravity[0], scene.gravity[1],
-        scene.boundary.model != WallModel::repulsive);
+        kernel, fluid, wall, scene.gravity[0], scene.gravity[1], scene.boundary.solids_in_sums());
   };
   if (artificial && laminar) {
     if (no_slip)
